@@ -1,0 +1,1 @@
+usv_library(usv_config SOURCES schema.cpp DEPS yaml-cpp)
