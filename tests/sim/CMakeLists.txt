@@ -1,0 +1,1 @@
+usv_test(test_sim SOURCES test_simulator.cpp DEPS usv_sim)

@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "sim/simulator.hpp"
+
+using usv::model::Vector3;
+using usv::sim::SimParams;
+using usv::sim::Simulator;
+using usv::sim::StingerCommand;
+using usv::sim::StingerState;
+
+namespace {
+const std::string kVesselFile = std::string(USV_SOURCE_DIR) + "/config/vessel/odin_stinger.yaml";
+
+usv::model::VesselParams vessel() { return usv::model::load_vessel(kVesselFile); }
+
+// A demand sequence that exercises all three axes, both signs and the Stinger.
+Vector3 demand_at(int tick) {
+  const double t = 0.1 * tick;
+  return Vector3(80.0 * std::sin(0.05 * t), 40.0 * std::sin(0.11 * t + 1.0),
+                 70.0 * std::sin(0.07 * t + 2.0));
+}
+StingerCommand command_at(int tick) {
+  if (tick == 300) return StingerCommand::kLower;
+  if (tick == 900) return StingerCommand::kRaise;
+  return StingerCommand::kNone;
+}
+}  // namespace
+
+TEST(Simulator, ConstantWorldForceAlongBodyXSettlesAtThesisSurgeSpeed) {
+  // Section 3.4.2: F = 100 N along BODY x on the raised model gives 0.41 m/s surge; along
+  // BODY y 0.06 m/s sway. Eq. 3.8 with alpha = psi puts the force along x, alpha = psi + 90
+  // deg along y. Heading held at 0 (no yaw moment from eq. 3.8).
+  SimParams params;
+  params.world_force.enabled = true;
+  params.world_force.force_N = 100.0;
+  params.world_force.direction_deg = 0.0;
+  Simulator surge(vessel(), params, 1);
+  for (int i = 0; i < 3000; ++i) surge.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_NEAR(surge.usv_nu().x(), 0.41, 0.005);
+  EXPECT_NEAR(surge.usv_nu().y(), 0.0, 1e-9);
+
+  params.world_force.direction_deg = 90.0;
+  Simulator sway(vessel(), params, 1);
+  for (int i = 0; i < 3000; ++i) sway.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_NEAR(sway.usv_nu().y(), 0.06, 0.005);
+  EXPECT_NEAR(sway.usv_nu().x(), 0.0, 0.005);
+}
+
+TEST(Simulator, AllEffectsOffIsBitIdenticalToTheBareModelIntegratedByHand) {
+  // Reference: RK4 at 0.01 s on eq. 2.1 with the table 2.3 model, demand held per 0.1 s.
+  const auto vp = vessel();
+  const usv::model::HydroModel raised(vp.raised);
+  Vector3 eta(10.0, -5.0, 0.3);
+  Vector3 nu(0.5, 0.0, 0.01);
+  Simulator sim(vp, SimParams{}, 7);
+  sim.reset(eta, nu, usv::core::Pose2D{100.0, 100.0, 0.0});
+  for (int tick = 0; tick < 600; ++tick) {
+    const Vector3 demand = demand_at(tick);
+    sim.step(demand, StingerCommand::kNone);
+    const Vector3 force = raised.thrust(demand);
+    for (int i = 0; i < 10; ++i) {
+      const double h = 0.01;
+      auto f_eta = [](const Vector3& e, const Vector3& n) { return usv::model::eta_dot(e, n); };
+      auto f_nu = [&](const Vector3& n) { return raised.acceleration(n, force); };
+      const Vector3 k1e = f_eta(eta, nu), k1n = f_nu(nu);
+      const Vector3 k2e = f_eta(eta + 0.5 * h * k1e, nu + 0.5 * h * k1n);
+      const Vector3 k2n = f_nu(nu + 0.5 * h * k1n);
+      const Vector3 k3e = f_eta(eta + 0.5 * h * k2e, nu + 0.5 * h * k2n);
+      const Vector3 k3n = f_nu(nu + 0.5 * h * k2n);
+      const Vector3 k4e = f_eta(eta + h * k3e, nu + h * k3n);
+      const Vector3 k4n = f_nu(nu + h * k3n);
+      eta += (h / 6.0) * (k1e + 2.0 * k2e + 2.0 * k3e + k4e);
+      nu += (h / 6.0) * (k1n + 2.0 * k2n + 2.0 * k3n + k4n);
+      eta.z() = usv::core::ssa(eta.z());
+    }
+    ASSERT_EQ(sim.usv_eta(), eta) << "tick " << tick;
+    ASSERT_EQ(sim.usv_nu(), nu) << "tick " << tick;
+    ASSERT_EQ(sim.navigation().nu, nu);
+    ASSERT_EQ(sim.active_demand(), demand);
+  }
+}
+
+TEST(Simulator, DisabledEffectsWithAnyParametersAndSeedGiveTheBareModel) {
+  SimParams odd;  // every effect off, but with non-default parameters
+  odd.actuator_delay.delay_s = 1.3;
+  odd.actuator_transient.rpm_time_constant_s = 0.5;
+  odd.measurement_noise.white_std = {1.0, 1.0, 1.0};
+  odd.waves.gain = {5000.0, 5000.0, 5000.0};
+  odd.world_force.force_N = 900.0;
+  odd.world_force.gusts = true;
+  odd.current.speed_ms = 1.0;
+  Simulator bare(vessel(), SimParams{}, 1);
+  Simulator other(vessel(), odd, 99);
+  for (int tick = 0; tick < 1500; ++tick) {
+    bare.step(demand_at(tick), command_at(tick));
+    other.step(demand_at(tick), command_at(tick));
+    ASSERT_EQ(bare.usv_eta(), other.usv_eta());
+    ASSERT_EQ(bare.navigation().nu, other.navigation().nu);
+  }
+}
+
+TEST(Simulator, StingerLowersOverItsDurationAndSelectsTheSubmergedModel) {
+  auto vp = vessel();
+  vp.stinger.lowering_duration_s = 2.0;
+  vp.stinger.raising_duration_s = 1.0;
+  Simulator sim(vp, SimParams{}, 1);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kRaised);
+  sim.step(Vector3::Zero(), StingerCommand::kLower);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kLowering);
+  EXPECT_NEAR(sim.stinger_fraction(), 0.05, 1e-12);
+  for (int i = 0; i < 18; ++i) sim.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kLowering);
+  sim.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kSubmerged);
+  EXPECT_EQ(sim.stinger_fraction(), 1.0);
+  // Raising reverses from wherever it is; lowering again mid-way resumes from there.
+  for (int i = 0; i < 5; ++i) sim.step(Vector3::Zero(), StingerCommand::kRaise);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kRaising);
+  EXPECT_NEAR(sim.stinger_fraction(), 0.5, 1e-12);
+  sim.step(Vector3::Zero(), StingerCommand::kLower);
+  EXPECT_EQ(sim.stinger_state(), StingerState::kLowering);
+  EXPECT_NEAR(sim.stinger_fraction(), 0.55, 1e-12);
+}
+
+TEST(Simulator, SubmergedStingerTurnsSlowerThanRaised) {
+  // Section 2.3.1: with the Stinger submerged the yaw inertia and damping grow.
+  auto vp = vessel();
+  vp.stinger.lowering_duration_s = 0.0;
+  Simulator raised(vp, SimParams{}, 1);
+  Simulator submerged(vp, SimParams{}, 1);
+  submerged.step(Vector3::Zero(), StingerCommand::kLower);
+  ASSERT_EQ(submerged.stinger_state(), StingerState::kSubmerged);
+  for (int i = 0; i < 50; ++i) {
+    raised.step(Vector3(0.0, 0.0, 50.0), StingerCommand::kNone);
+    submerged.step(Vector3(0.0, 0.0, 50.0), StingerCommand::kNone);
+  }
+  EXPECT_GT(raised.usv_nu().z(), 0.0);
+  EXPECT_GT(submerged.usv_nu().z(), 0.0);
+  EXPECT_LT(submerged.usv_nu().z(), raised.usv_nu().z());
+}
+
+TEST(Simulator, TimeAdvancesOneIoPeriodPerStep) {
+  Simulator sim(vessel(), SimParams{}, 1);
+  EXPECT_EQ(sim.now(), 0);
+  for (int i = 0; i < 25; ++i) sim.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_EQ(sim.now(), 25 * usv::core::kControlPeriodNs);
+  EXPECT_EQ(sim.navigation().stamp_ns, sim.now());
+}
