@@ -362,3 +362,16 @@ TEST(AuvFix, FixesComeAtTheConfiguredPeriodAndDropOut) {
   EXPECT_GT(fixes, 400);
   EXPECT_LT(fixes, 600);
 }
+
+TEST(Simulator, ACopyMidRunContinuesIdentically) {
+  Simulator original(vessel(), all_effects_on(), 23);
+  for (int tick = 0; tick < 300; ++tick) original.step(demand_at(tick), StingerCommand::kNone);
+  Simulator copy = original;
+  for (int tick = 300; tick < 600; ++tick) {
+    original.step(demand_at(tick), StingerCommand::kNone);
+    copy.step(demand_at(tick), StingerCommand::kNone);
+  }
+  EXPECT_EQ(original.usv_eta(), copy.usv_eta());
+  EXPECT_EQ(original.navigation().nu, copy.navigation().nu);
+  EXPECT_EQ(original.auv_nose().x_m, copy.auv_nose().x_m);
+}

@@ -149,3 +149,57 @@ TEST(Simulator, TimeAdvancesOneIoPeriodPerStep) {
   EXPECT_EQ(sim.now(), 25 * usv::core::kControlPeriodNs);
   EXPECT_EQ(sim.navigation().stamp_ns, sim.now());
 }
+
+TEST(SimParams, EffectsFilesInTheRepositoryLoad) {
+  const auto normal =
+      usv::sim::load_sim_params(std::string(USV_SOURCE_DIR) + "/config/effects/thesis_normal.yaml");
+  EXPECT_TRUE(normal.actuator_delay.enabled);
+  EXPECT_TRUE(normal.waves.enabled);
+  EXPECT_FALSE(normal.current.enabled);
+  EXPECT_EQ(normal.world_force.direction_deg, 45.0);
+  const auto hard =
+      usv::sim::load_sim_params(std::string(USV_SOURCE_DIR) + "/config/effects/hard.yaml");
+  EXPECT_TRUE(hard.current.enabled);
+  EXPECT_TRUE(hard.auv.jet_wash);
+}
+
+TEST(SimParams, EffectsFileErrorsNameTheKeyAndValue) {
+  SimParams params;
+  usv::config::Schema schema;
+  declare(schema, params);
+  try {
+    usv::config::load_text("waves:\n  enabled: true\n  damping: [0.1, 0.1]\n", "fx.yaml", schema);
+    FAIL() << "a 2-element damping list was accepted";
+  } catch (const usv::config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("damping"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(usv::config::load_text("wavez:\n  enabled: true\n", "fx.yaml", schema),
+               usv::config::ConfigError);
+  usv::config::load_text("integration:\n  internal_step_s: 0.03\n", "fx.yaml", schema);
+  EXPECT_THROW(Simulator(vessel(), params, 1), usv::config::ConfigError);  // 0.1 / 0.03
+}
+
+TEST(Simulator, LoweringStingerBlendsTheModelsContinuously) {
+  // While lowering, the model in effect is model::Vessel::at(fraction): one io period of yaw
+  // demand from rest gives a yaw rate that falls monotonically from the raised model's value
+  // to the submerged model's as the Stinger goes down.
+  auto vp = vessel();
+  vp.stinger.lowering_duration_s = 1.0;
+  auto yaw_rate_after_one_period = [&](int lowering_ticks, bool submerged) {
+    Simulator sim(vp, SimParams{}, 1);
+    if (submerged) sim.set_stinger(StingerState::kSubmerged);
+    for (int k = 0; k < lowering_ticks; ++k) sim.step(Vector3::Zero(), StingerCommand::kLower);
+    sim.step(Vector3(0.0, 0.0, 50.0), StingerCommand::kNone);
+    return sim.usv_nu().z();
+  };
+  const double raised = yaw_rate_after_one_period(0, false);
+  const double submerged = yaw_rate_after_one_period(0, true);
+  ASSERT_GT(raised, submerged);
+  double previous = raised;
+  for (int ticks = 1; ticks <= 8; ++ticks) {
+    const double blended = yaw_rate_after_one_period(ticks, false);
+    EXPECT_LT(blended, previous) << ticks;
+    EXPECT_GT(blended, submerged) << ticks;
+    previous = blended;
+  }
+}
