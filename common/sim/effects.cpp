@@ -107,10 +107,12 @@ void declare(config::Schema& s, WaveParams& p) {
             "lambda per DOF (table 3.2)");
   s.numbers("natural_frequency", p.natural_frequency, {1.4, 1.4, 1.4}, 3, {1e-3, 100.0}, "rad/s",
             "omega_n per DOF (table 3.2)");
-  s.numbers("drift_intensity", p.drift_intensity, {1.0, 1.0, 1.0}, 3, kNonNegative,
+  s.number("white_noise_intensity", p.white_noise_intensity, 0.1, {0.0, 100.0}, "s",
+           "intensity of w_1 (eq. 3.5): unit-variance samples at a 0.1 s step give 0.1");
+  s.numbers("drift_intensity", p.drift_intensity, {0.5, 0.5, 0.02}, 3, kNonNegative,
             "N^2/s, N^2/s, N^2 m^2/s",
             "intensity of w_2 driving the drift d = w_2/s (eq. 3.6; not given by the thesis)");
-  s.numbers("drift_limit", p.drift_limit, {200.0, 200.0, 200.0}, 3, kNonNegative, "N, N, N m",
+  s.numbers("drift_limit", p.drift_limit, {100.0, 100.0, 20.0}, 3, kNonNegative, "N, N, N m",
             "the drift force is held within +- this bound");
 }
 
@@ -143,8 +145,9 @@ void WaveForce::reset() {
 }
 
 Vector3 WaveForce::step() {
-  // Unit-intensity continuous white noise sampled at T: discrete variance 1 / T.
-  const double white_scale = 1.0 / std::sqrt(step_s_);
+  // Continuous white noise of intensity q sampled at T: discrete variance q / T.
+  const double unit_scale = 1.0 / std::sqrt(step_s_);
+  const double white_scale = std::sqrt(params_.white_noise_intensity) * unit_scale;
   for (int i = 0; i < 3; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     Biquad& f = filter_[i];
@@ -155,7 +158,7 @@ Vector3 WaveForce::step() {
     f.y2 = f.y1;
     f.y1 = y;
     // Drift d = w_2 / s, Tustin: d_k = d_{k-1} + T/2 (w_k + w_{k-1}); w_2 of intensity q.
-    const double w2 = std::sqrt(params_.drift_intensity[k]) * white_scale * random_.normal();
+    const double w2 = std::sqrt(params_.drift_intensity[k]) * unit_scale * random_.normal();
     drift_[i] += 0.5 * step_s_ * (w2 + drift_input_[i]);
     drift_input_[i] = w2;
     drift_[i] = std::clamp(drift_[i], -params_.drift_limit[k], params_.drift_limit[k]);

@@ -128,18 +128,25 @@ struct WaveParams {
   std::vector<double> gain{1000.0, 1000.0, 1000.0};      // K_w: N, N, N m (per unit white noise)
   std::vector<double> damping{0.1, 0.1, 0.1};            // lambda [-]
   std::vector<double> natural_frequency{1.4, 1.4, 1.4};  // omega_n [rad/s]
-  // The thesis gives no intensity for the drift term's white noise w_2 (eq. 3.6). Chosen:
-  // 1 N^2/s (N^2 m^2/s in yaw), so the drift force wanders by about sqrt(600) = 25 N in ten
-  // minutes, a quarter of the thesis' 100 N wind-and-current force; bounded by drift_limit.
-  std::vector<double> drift_intensity{1.0, 1.0, 1.0};    // N^2/s, N^2/s, N^2 m^2/s
-  std::vector<double> drift_limit{200.0, 200.0, 200.0};  // N, N, N m
+  // Intensity (two-sided PSD) of w_1. The thesis' Gaussian white noise is read as unit-variance
+  // samples at its 0.1 s system step, i.e. intensity 0.1 s; it is kept as an intensity so that
+  // the force statistics do not change with the internal step. Force std then is
+  // K_w sqrt(q / (4 lambda omega_n)) = 422 N (N m in yaw).
+  double white_noise_intensity = 0.1;  // s (unit^2 s)
+  // The thesis gives no intensity for the drift term's white noise w_2 (eq. 3.6). Chosen so
+  // that the drift stays a slowly varying bias well below the thesis' 100 N wind-and-current
+  // force: after ten minutes its std is sqrt(q 600 s) = 17 N in surge and sway and 3.5 N m in
+  // yaw (the yaw damping is weak: 1 N m alone turns the raised USV at ~0.001 rad/s), and it is
+  // held within drift_limit.
+  std::vector<double> drift_intensity{0.5, 0.5, 0.02};  // N^2/s, N^2/s, N^2 m^2/s
+  std::vector<double> drift_limit{100.0, 100.0, 20.0};  // N, N, N m
 };
 void declare(config::Schema& schema, WaveParams& params);
 
 /// Eq. 3.5-3.7 in each DOF, uncorrelated: y = h(s) w_1 with h(s) = K_w s / (s^2 + 2 lambda
 /// omega_n s + omega_n^2), plus the drift d = w_2 / s, both discretised by the bilinear
-/// transform at the internal step. w_1 is unit-intensity continuous white noise (discrete
-/// samples of variance 1/T_s), so the force statistics do not depend on the step size. The
+/// transform at the internal step. w_1 is continuous white noise of intensity q (discrete
+/// samples of variance q / T_s), so the force statistics do not depend on the step size. The
 /// sum is a force in NED (x, y) and yaw; eq. 3.7 rotates it into BODY with R_n^b = R(psi)^T.
 class WaveForce {
  public:

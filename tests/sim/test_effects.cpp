@@ -242,6 +242,24 @@ TEST(WaveForce, ForceSpectrumPeaksAtTheNaturalFrequency) {
   }
 }
 
+TEST(WaveForce, ForceStandardDeviationMatchesTheContinuousModelAtAnyStep) {
+  // For h(s) = K s / (s^2 + 2 l w s + w^2) driven by white noise of intensity q the output
+  // variance is K^2 q / (4 l w): 1000 sqrt(0.1 / 0.56) = 422.6 N with table 3.2.
+  usv::sim::WaveParams params;
+  params.enabled = true;
+  params.drift_intensity = {0.0, 0.0, 0.0};
+  const double expected = 1000.0 * std::sqrt(0.1 / (4.0 * 0.1 * 1.4));
+  for (const double dt : {0.01, 0.05}) {
+    usv::sim::WaveForce waves(params, dt, 4);
+    const int n = static_cast<int>(20000.0 / dt);
+    Vector3 sum_squares = Vector3::Zero();
+    for (int k = 0; k < n; ++k) sum_squares += waves.step().cwiseAbs2();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(std::sqrt(sum_squares[i] / n), expected, 0.05 * expected) << dt << " " << i;
+    }
+  }
+}
+
 TEST(WaveForce, ForceIsRotatedFromNedIntoBody) {
   usv::sim::WaveParams params;
   params.enabled = true;
