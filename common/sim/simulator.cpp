@@ -44,17 +44,30 @@ void declare(config::Schema& s, SimParams& p) {
   s.group("contact", p.contact, "Stinger tip to AUV nose contact classification (2.3)");
 }
 
-SimParams load_sim_params(const std::string& path) { return config::load_params<SimParams>(path); }
+SimParams load_sim_params(const std::string& path) {
+  SimParams params = config::load_params<SimParams>(path);
+  try {
+    validate(params);
+  } catch (const config::ConfigError& error) {
+    throw config::ConfigError(path + ": " + error.what());
+  }
+  return params;
+}
 
 namespace {
+[[noreturn]] void invalid(const std::string& key, double value, const std::string& reason) {
+  std::ostringstream out;
+  out << "key '" << key << "' = " << value << ": " << reason;
+  throw config::ConfigError(out.str());
+}
+
 int whole_substeps(const SimParams& p) {
   const double ratio = p.io_period_s / p.internal_step_s;
   const long rounded = std::lround(ratio);
   if (rounded < 1 || std::abs(ratio - static_cast<double>(rounded)) > 1e-6) {
-    std::ostringstream out;
-    out << "integration.internal_step_s = " << p.internal_step_s
-        << ": io_period_s = " << p.io_period_s << " must be a whole multiple of it";
-    throw config::ConfigError(out.str());
+    invalid("integration.internal_step_s", p.internal_step_s,
+            "integration.io_period_s = " + std::to_string(p.io_period_s) +
+                " must be a whole multiple of it");
   }
   return static_cast<int>(rounded);
 }
@@ -70,6 +83,24 @@ Derivative derivative(const model::HydroModel& model, const Vector3& eta, const 
   return {model::eta_dot(eta, nu_r) + current_ned, model.acceleration(nu_r, force)};
 }
 
+}  // namespace
+
+void validate(const SimParams& p) {
+  whole_substeps(p);
+  if (p.contact.min_closing_speed_ms > p.contact.max_closing_speed_ms) {
+    invalid("contact.min_closing_speed_ms", p.contact.min_closing_speed_ms,
+            "exceeds contact.max_closing_speed_ms");
+  }
+  if (p.jets.idle_rpm >= p.jets.max_rpm) {
+    invalid("jets.idle_rpm", p.jets.idle_rpm, "must be below jets.max_rpm");
+  }
+  if (p.contact.latch_sideways_tolerance_m > p.contact.hull_half_width_m) {
+    invalid("contact.latch_sideways_tolerance_m", p.contact.latch_sideways_tolerance_m,
+            "exceeds contact.hull_half_width_m");
+  }
+}
+
+namespace {
 Vector3 body_to_ned(double psi_rad, double x_m, double y_m) {
   return Vector3(x_m * std::cos(psi_rad) - y_m * std::sin(psi_rad),
                  x_m * std::sin(psi_rad) + y_m * std::cos(psi_rad), 0.0);
@@ -81,7 +112,7 @@ Simulator::Simulator(const model::VesselParams& vessel, const SimParams& params,
       params_(params),
       seed_(seed),
       integrator_(params.integrator == "euler" ? Integrator::kEuler : Integrator::kRk4),
-      substeps_(whole_substeps(params)),
+      substeps_((validate(params), whole_substeps(params))),
       internal_dt_s_(params.io_period_s / substeps_),
       delay_(params.actuator_delay, params.io_period_s),
       transient_(params.actuator_transient, params.io_period_s),

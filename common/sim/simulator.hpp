@@ -73,6 +73,10 @@ struct SimParams {
 void declare(config::Schema& schema, SimParams& params);
 /// Loads an effects file (empty path: defaults); throws config::ConfigError.
 SimParams load_sim_params(const std::string& path);
+/// Checks what single-key ranges cannot (io period a whole multiple of the internal step,
+/// min <= max pairs); throws config::ConfigError naming the key and value. The Simulator
+/// constructor calls it.
+void validate(const SimParams& params);
 
 class Simulator {
  public:

@@ -203,3 +203,15 @@ TEST(Simulator, LoweringStingerBlendsTheModelsContinuously) {
     previous = blended;
   }
 }
+
+TEST(SimParams, InconsistentPairsAreRejectedNamingTheKey) {
+  SimParams params;
+  params.contact.min_closing_speed_ms = 2.5;
+  try {
+    Simulator sim(vessel(), params, 1);
+    FAIL() << "min closing speed above max was accepted";
+  } catch (const usv::config::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("contact.min_closing_speed_ms"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("2.5"), std::string::npos);
+  }
+}
