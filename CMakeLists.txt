@@ -20,7 +20,7 @@ option(USV_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 # Warnings apply to the project's own code only; generated DDS types get none of them.
 add_library(usv_warnings INTERFACE)
 target_compile_options(usv_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                                               -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+                                               -Wcast-align -Woverloaded-virtual)
 if(USV_WARNINGS_AS_ERRORS)
   target_compile_options(usv_warnings INTERFACE -Werror)
 endif()

@@ -1,0 +1,1 @@
+usv_library(usv_mcap SOURCES mcap.cpp)
