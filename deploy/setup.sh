@@ -10,9 +10,7 @@ repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="${USV_BUILD_DIR:-$repo_root/build}"
 build_type="${USV_BUILD_TYPE:-RelWithDebInfo}"
 
-usage() {
-  sed -n '2,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
-}
+usage() { sed -n '2,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -25,6 +23,27 @@ done
 
 log() { printf '[setup] %s\n' "$*"; }
 
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then
+    "$@"
+  elif command -v sudo >/dev/null 2>&1; then
+    sudo "$@"
+  else
+    echo "setup.sh: need root to run: $*" >&2
+    exit 1
+  fi
+}
+
+apt_updated=0
+apt_install() {
+  if [ "$apt_updated" -eq 0 ]; then
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    apt_updated=1
+  fi
+  log "installing: $*"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@" >/dev/null
+}
+
 install_packages() {
   local wanted missing=()
   wanted=$(grep -v '^\s*#' "$repo_root/deploy/packages.txt" | awk 'NF {print $1}')
@@ -35,22 +54,26 @@ install_packages() {
   done
   if [ ${#missing[@]} -eq 0 ]; then
     log "all Debian packages present"
-    return
+  else
+    apt_install "${missing[@]}"
   fi
-  log "installing: ${missing[*]}"
-  local sudo=""
-  if [ "$(id -u)" -ne 0 ]; then
-    if command -v sudo >/dev/null 2>&1; then
-      sudo="sudo"
-    else
-      echo "setup.sh: packages missing (${missing[*]}) and not root; run as root or install them" >&2
-      exit 1
-    fi
+  # Node.js runs the reference MCAP reader in the tests. Any node with npm will do (a
+  # machine may already have one from elsewhere); otherwise Debian's.
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    apt_install nodejs npm
   fi
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-  log "packages installed"
+}
+
+# The reference MCAP reader (TypeScript, from the npm registry) that the tests use to check
+# our recordings independently. Installed into the build tree without a lock file.
+install_node_tools() {
+  local tools="$build_dir/tools"
+  if [ ! -f "$tools/node_modules/@mcap/core/package.json" ]; then
+    log "installing @mcap/core (reference MCAP reader) into $tools"
+    mkdir -p "$tools"
+    npm install --silent --no-save --no-package-lock --no-audit --no-fund --prefix "$tools" \
+      @mcap/core@2.2.2 >/dev/null
+  fi
 }
 
 build() {
@@ -63,5 +86,7 @@ build() {
 }
 
 install_packages
+mkdir -p "$build_dir"
+install_node_tools
 build
 log "done: executables in $build_dir/bin"

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -124,5 +125,50 @@ TEST(McapReader, StopsAtACorruptChunkAndSaysWhy) {
   const auto summary = usv::mcap::read(path, {});
   EXPECT_EQ(summary.message_count, 0u);
   EXPECT_EQ(summary.problem, "chunk CRC mismatch");
+  std::filesystem::remove(path);
+}
+
+namespace {
+std::string run_reference_reader(const std::string& path, bool stream) {
+#ifdef USV_NODE_EXE
+  const std::string command = std::string("NODE_PATH='") + USV_NODE_PATH + "' '" + USV_NODE_EXE +
+                              "' '" + USV_REFERENCE_READER + "' '" + path + "'" +
+                              (stream ? " --stream" : "") + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return "popen failed";
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+  ::pclose(pipe);
+  return output;
+#else
+  (void)path;
+  (void)stream;
+  return "node was not found when the project was configured (deploy/setup.sh installs it)";
+#endif
+}
+}  // namespace
+
+TEST(McapWriter, ReferenceReaderAgreesOnEveryCount) {
+  const std::string path = temp_path("reference");
+  usv::mcap::Writer writer;
+  usv::mcap::WriterOptions options;
+  options.chunk_size_bytes = 700;
+  writer.open(path, options);
+  const auto nav = setup_channel(writer, "nav/state");
+  const auto status = writer.add_channel(1, "jet/status", "cdr");
+  for (int i = 0; i < 400; ++i) {
+    writer.write(message(i % 4 == 0 ? status : nav, 5000 + static_cast<std::uint64_t>(i) * 10,
+                         std::string(24, 'q')));
+  }
+  writer.flush();
+  const std::string flushed = run_reference_reader(path, true);
+  EXPECT_NE(flushed.find("\"messages\":400,"), std::string::npos) << flushed;
+  writer.close();
+  const std::string indexed = run_reference_reader(path, false);
+  EXPECT_NE(indexed.find("\"indexed\":true,\"messages\":400,\"statistics_messages\":400,"
+                         "\"per_topic\":{\"jet/status\":100,\"nav/state\":300}"),
+            std::string::npos)
+      << indexed;
   std::filesystem::remove(path);
 }
