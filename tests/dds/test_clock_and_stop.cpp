@@ -1,0 +1,86 @@
+// The stack's clocks and the signal-safe stop.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <thread>
+
+#include "dds/clock.hpp"
+#include "dds/publisher.hpp"
+#include "dds/stop_signal.hpp"
+#include "dds/subscriber.hpp"
+#include "dds_test_util.hpp"
+
+namespace usv::dds {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(WallClock, ReadsUnixEpochNanosecondsAndSleepsUntilATime) {
+  WallClock clock;
+  const core::TimeNs before = clock.now_ns();
+  EXPECT_GT(before, core::from_seconds(1.6e9));  // after 2020: epoch based, in ns
+  EXPECT_TRUE(clock.sleep_until(before + 30'000'000, 1s));
+  EXPECT_GE(clock.now_ns(), before + 30'000'000);
+  EXPECT_FALSE(clock.sleep_until(clock.now_ns() + core::from_seconds(10.0), 20ms));
+}
+
+TEST(SimulatedClock, FollowsSimClockSamplesAndNeverGoesBackwards) {
+  Participant simulator(testing::options("simulator"));
+  Participant service(testing::options("service"));
+  SimulatedClock clock(service);
+  Publisher<msg::SimClock> ticks(simulator, topics::kSimClock);
+  EXPECT_FALSE(clock.started());
+  EXPECT_EQ(clock.now_ns(), 0);
+  ASSERT_TRUE(ticks.wait_for_readers(1, 10s));
+
+  msg::SimClock tick;
+  tick.time_warp(5.0);
+  // Best-effort keep-last-1 reader: publish until the clock has seen the stamp.
+  const auto publish_until_seen = [&](core::TimeNs stamp) {
+    tick.stamp_ns(stamp);
+    return testing::eventually([&] { return clock.now_ns() == stamp; },
+                               [&] { ticks.publish(tick); }, 5s);
+  };
+  ASSERT_TRUE(publish_until_seen(1'000'000'000));
+  EXPECT_TRUE(clock.started());
+  EXPECT_DOUBLE_EQ(clock.time_warp(), 5.0);
+  ASSERT_TRUE(publish_until_seen(2'500'000'000));
+
+  tick.stamp_ns(2'000'000'000);  // older than what the clock has: ignored and counted
+  ASSERT_TRUE(testing::eventually([&] { return clock.backward_steps() > 0; },
+                                  [&] { ticks.publish(tick); }, 5s));
+  EXPECT_EQ(clock.now_ns(), 2'500'000'000);
+
+  // sleep_until returns when simulated time passes the target.
+  std::thread simulator_steps([&] {
+    std::this_thread::sleep_for(50ms);
+    publish_until_seen(3'000'000'000);
+  });
+  EXPECT_TRUE(clock.sleep_until(2'900'000'000, 5s));
+  EXPECT_GE(clock.now_ns(), 2'900'000'000);
+  simulator_steps.join();
+  EXPECT_FALSE(clock.sleep_until(10'000'000'000, 50ms));
+}
+
+TEST(StopSignal, SigtermRequestsAStopAndWakesWaiters) {
+  StopSignal& stop = StopSignal::install();
+  EXPECT_FALSE(stop.requested());
+  EXPECT_FALSE(stop.wait_for(10ms));
+  std::thread raiser([] {
+    std::this_thread::sleep_for(50ms);
+    std::raise(SIGTERM);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(stop.wait_for(5s));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+  raiser.join();
+  EXPECT_TRUE(stop.requested());
+  EXPECT_EQ(stop.signal_number(), SIGTERM);
+  EXPECT_TRUE(stop.wait_for(1s));  // stays requested
+
+  Participant participant(testing::options("stopping"));
+  EXPECT_FALSE(participant.wait_for_data(5s, &stop));  // returns at once on a stop
+}
+
+}  // namespace
+}  // namespace usv::dds
