@@ -1,10 +1,12 @@
-// The stack's clocks and the signal-safe stop.
+// The stack's clocks, the signal-safe stop and the health report.
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <map>
 #include <thread>
 
 #include "dds/clock.hpp"
+#include "dds/health.hpp"
 #include "dds/publisher.hpp"
 #include "dds/stop_signal.hpp"
 #include "dds/subscriber.hpp"
@@ -80,6 +82,47 @@ TEST(StopSignal, SigtermRequestsAStopAndWakesWaiters) {
 
   Participant participant(testing::options("stopping"));
   EXPECT_FALSE(participant.wait_for_data(5s, &stop));  // returns at once on a stop
+}
+
+}  // namespace
+}  // namespace usv::dds
+
+namespace usv::dds {
+namespace {
+
+TEST(HealthPublisher, ReportsPerServiceKeyedAndSumsReaderCounters) {
+  Participant services(testing::options("services"));
+  Participant monitor(testing::options("monitor"));
+  Subscriber<msg::Health> reader(monitor, topics::kHealth);
+  HealthPublisher gateway(services, "jet_gateway");
+  HealthPublisher ingest(services, "nav_ingest");
+  EXPECT_TRUE(gateway.due(0));
+  ReaderCounters demands;
+  demands.deadline_missed = 3;
+  demands.rejected_invalid = 2;
+  ReaderCounters keep_alive;
+  keep_alive.startup_timeouts = 1;
+  keep_alive.rejected_undecodable = 1;
+  ASSERT_TRUE(gateway.publish(5, msg::HEALTH_DEGRADED, "stale demands", {demands, keep_alive},
+                              {{"trips", 1}}));
+  ASSERT_TRUE(ingest.publish(5, msg::HEALTH_OK, "ok", {}));
+  EXPECT_FALSE(gateway.due(5 + core::kNsPerSecond / 2));
+  EXPECT_TRUE(gateway.due(5 + core::kNsPerSecond));
+
+  std::map<std::string, msg::Health> latest;
+  // Reliable, transient-local: the reports arrive even though the reader came first.
+  ASSERT_TRUE(testing::eventually([&] { return latest.size() == 2; },
+                                  [&] {
+                                    for (auto& report : reader.take_all())
+                                      latest[report.service().to_string()] = report;
+                                  }));
+  const msg::Health& report = latest.at("jet_gateway");
+  EXPECT_EQ(report.level(), msg::HEALTH_DEGRADED);
+  EXPECT_EQ(report.deadline_misses(), 4u);
+  EXPECT_EQ(report.rejected_samples(), 3u);
+  ASSERT_EQ(report.counters().size(), 1u);
+  EXPECT_EQ(report.counters()[0].name().to_string(), "trips");
+  EXPECT_EQ(latest.at("nav_ingest").level(), msg::HEALTH_OK);
 }
 
 }  // namespace

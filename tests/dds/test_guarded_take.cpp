@@ -214,3 +214,48 @@ TEST(GuardedTake, StartupTimeoutFiresOnceWhenNothingEverArrivesThenRecovers) {
 
 }  // namespace
 }  // namespace usv::dds
+
+namespace usv::dds {
+namespace {
+
+// Why the guard sits in the type support and not only around take: with the generated type
+// alone, Fast DDS 2.9 lets the exception out of take_next_sample and keeps the bad change in
+// the reader's history, so every later take throws again and the good sample behind it is
+// never reached. (If a Fast DDS upgrade fixes this, this test says so.)
+TEST(GuardedTake, WithoutTheGuardAThrowingSampleBlocksTheReader) {
+  Participant writer_side(testing::options("raw-writer"));
+  Participant reader_side(testing::options("unguarded-reader"));
+  reader_side.register_type_support(
+      idl::TypeSupport<msg::NavState>::kTypeName,
+      eprosima::fastdds::dds::TypeSupport(new msg::NavStatePubSubType()));
+  auto* topic = reader_side.topic("test/unguarded", idl::TypeSupport<msg::NavState>::kTypeName);
+  auto* reader = reader_side.subscriber()->create_datareader_with_profile(topic, "event_reader");
+  ASSERT_NE(reader, nullptr);
+  RawWriter raw(writer_side, "test/unguarded", idl::TypeSupport<msg::NavState>::kTypeName,
+                "event_writer");
+  ASSERT_TRUE(testing::eventually([&] {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader->get_subscription_matched_status(status);
+    return raw.matched_readers() >= 1 && status.current_count >= 1;
+  }));
+  std::vector<std::uint8_t> bad_bool = serialized(good_state());
+  bad_bool[4 + 3 * 8 + 6 * 8] = 7;
+  ASSERT_TRUE(raw.write(bad_bool));
+  ASSERT_TRUE(raw.write(serialized(good_state())));
+  ASSERT_TRUE(testing::eventually([&] { return reader->get_unread_count() >= 2; }));
+  int throws = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    msg::NavState sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    try {
+      reader->take_next_sample(&sample, &info);
+    } catch (const std::exception&) {
+      ++throws;
+    }
+  }
+  EXPECT_EQ(throws, 3) << "Fast DDS now drops throwing samples itself";
+  reader_side.subscriber()->delete_datareader(reader);
+}
+
+}  // namespace
+}  // namespace usv::dds
