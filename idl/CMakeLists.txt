@@ -14,20 +14,29 @@ list(SORT USV_IDL_FILES)
 set(USV_IDL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(USV_IDL_GEN_SOURCES)
 set(USV_IDL_GEN_HEADERS)
+set(USV_IDL_STAGING_DIR ${CMAKE_CURRENT_BINARY_DIR}/staging)
+set(USV_IDL_STAGED_FILES)
 foreach(idl ${USV_IDL_FILES})
   get_filename_component(stem ${idl} NAME_WE)
+  foreach(suffix .cxx .h PubSubTypes.cxx PubSubTypes.h)
+    list(APPEND USV_IDL_STAGED_FILES ${USV_IDL_STAGING_DIR}/${stem}${suffix})
+  endforeach()
   list(APPEND USV_IDL_GEN_SOURCES ${USV_IDL_GEN_DIR}/${stem}.cxx
                                   ${USV_IDL_GEN_DIR}/${stem}PubSubTypes.cxx)
   list(APPEND USV_IDL_GEN_HEADERS ${USV_IDL_GEN_DIR}/${stem}.h
                                   ${USV_IDL_GEN_DIR}/${stem}PubSubTypes.h)
 endforeach()
 
-# One fastddsgen run for all files (one JVM start); rerun when any IDL file changes.
+# One fastddsgen run for all files (one JVM start); rerun when any IDL file changes. It
+# writes into a staging folder; only files whose content changed are copied over, so that
+# editing one IDL file does not recompile the code generated from the others.
 add_custom_command(
   OUTPUT ${USV_IDL_GEN_SOURCES} ${USV_IDL_GEN_HEADERS}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${USV_IDL_GEN_DIR}
-  COMMAND ${FASTDDSGEN_EXE} -replace -d ${USV_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${USV_IDL_STAGING_DIR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${USV_IDL_STAGING_DIR} ${USV_IDL_GEN_DIR}
+  COMMAND ${FASTDDSGEN_EXE} -replace -d ${USV_IDL_STAGING_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
           ${USV_IDL_FILES}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${USV_IDL_STAGED_FILES} ${USV_IDL_GEN_DIR}/
   DEPENDS ${USV_IDL_FILES}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "fastddsgen: generating C++ for the IDL topic types"
