@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <mutex>
+
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include "dds/participant.hpp"
@@ -15,7 +19,8 @@
 namespace usv::dds {
 
 struct RawSample {
-  std::vector<std::uint8_t> bytes;  ///< the whole serialised payload, CDR header included
+  std::vector<std::uint8_t> bytes;   ///< the whole serialised payload, CDR header included
+  std::int64_t source_stamp_ns = 0;  ///< writer's source timestamp (reader side only)
 };
 
 class RawPayloadType : public eprosima::fastdds::dds::TopicDataType {
@@ -36,7 +41,7 @@ class RawPayloadType : public eprosima::fastdds::dds::TopicDataType {
 class RawWriter {
  public:
   RawWriter(Participant& participant, const std::string& topic_name, const std::string& type_name,
-            const std::string& profile);
+            const std::string& profile, bool keyed = false);
   ~RawWriter();
   RawWriter(const RawWriter&) = delete;
   RawWriter& operator=(const RawWriter&) = delete;
@@ -47,6 +52,37 @@ class RawWriter {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
+
+/// A reader that takes the serialised samples of a topic as bytes, e.g. the recorder with
+/// recorder_reader_profile(). Its participant must not also hold the typed support of
+/// `type_name` (one type support per name and participant).
+class RawReader {
+ public:
+  RawReader(Participant& participant, const std::string& topic_name, const std::string& type_name,
+            const std::string& profile, bool keyed = false);
+  ~RawReader();
+  RawReader(const RawReader&) = delete;
+  RawReader& operator=(const RawReader&) = delete;
+
+  /// Up to `max_samples` samples, oldest first.
+  std::vector<RawSample> take(std::size_t max_samples = 1000);
+  int matched_writers() const;
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(Participant& participant) : participant_(participant) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+      participant_.notify_data();
+    }
+
+   private:
+    Participant& participant_;
+  };
+  Participant& participant_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
 }  // namespace usv::dds

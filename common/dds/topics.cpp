@@ -47,7 +47,8 @@ const char* recorder_reader_profile(QosClass qos) {
 namespace {
 template <class T>
 TopicInfo info(const TopicSpec<T>& spec) {
-  return {spec.name, idl::TypeSupport<T>::kTypeName, spec.qos};
+  const typename idl::TypeSupport<T>::PubSubType support;
+  return {spec.name, idl::TypeSupport<T>::kTypeName, spec.qos, support.m_isGetKeyDefined};
 }
 }  // namespace
 

@@ -57,6 +57,7 @@ struct TopicInfo {
   std::string name;
   std::string type_name;  ///< DDS type name, e.g. "usv::msg::NavState"
   QosClass qos;
+  bool keyed = false;  ///< the type has @key fields (a raw reader/writer must say so)
 };
 
 /// All topics of topics:: above, in the order of DESIGN.md section 2.
