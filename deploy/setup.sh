@@ -71,8 +71,12 @@ install_node_tools() {
   if [ ! -f "$tools/node_modules/@mcap/core/package.json" ]; then
     log "installing @mcap/core (reference MCAP reader) into $tools"
     mkdir -p "$tools"
-    npm install --silent --no-save --no-package-lock --no-audit --no-fund --prefix "$tools" \
-      @mcap/core@2.2.2 >/dev/null
+    if ! npm install --no-save --no-package-lock --no-audit --no-fund --prefix "$tools" \
+      @mcap/core@2.2.2 > "$tools/npm-install.log" 2>&1; then
+      cat "$tools/npm-install.log" >&2
+      echo "setup.sh: could not install @mcap/core from the npm registry (log above)" >&2
+      exit 1
+    fi
   fi
 }
 
