@@ -73,7 +73,8 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
     for (int halving = 0; halving < 12; ++halving) {
       candidate = demand + scale * step;
       for (int col = 0; col < 3; ++col) {
-        candidate[col] = free[col] ? std::clamp(candidate[col], -bound[col], bound[col]) : demand[col];
+        candidate[col] =
+            free[col] ? std::clamp(candidate[col], -bound[col], bound[col]) : demand[col];
       }
       candidate_cost = residual_norm(model, candidate, force_ref, rows);
       if (candidate_cost <= cost) break;

@@ -6,11 +6,16 @@ namespace usv::control {
 
 const char* law_name(ControlLaw law) {
   switch (law) {
-    case ControlLaw::kIdle: return "idle";
-    case ControlLaw::kTransit: return "transit_eq2.4";
-    case ControlLaw::kApproach: return "approach_eq2.6";
-    case ControlLaw::kAlign: return "align_eq2.7";
-    case ControlLaw::kSpeedHeading: return "speed_heading_eq4.4";
+    case ControlLaw::kIdle:
+      return "idle";
+    case ControlLaw::kTransit:
+      return "transit_eq2.4";
+    case ControlLaw::kApproach:
+      return "approach_eq2.6";
+    case ControlLaw::kAlign:
+      return "align_eq2.7";
+    case ControlLaw::kSpeedHeading:
+      return "speed_heading_eq4.4";
   }
   return "unknown";
 }
@@ -72,8 +77,8 @@ ControllerOutput Controller::step(const Reference& ref, const VesselState& measu
           ref.smc_heading
               ? heading_smc_.moment(model, ref.heading_ref_rad, ref.heading_ref_rate_rad_s, s, dt)
               : heading_pd_moment(preset_.recovery.K_p_psi, preset_.recovery.K_d_psi,
-                                  ref.heading_ref_rad, ref.heading_ref_rate_rad_s,
-                                  s.eta.psi_rad, s.nu.z());
+                                  ref.heading_ref_rad, ref.heading_ref_rate_rad_s, s.eta.psi_rad,
+                                  s.nu.z());
       out.force_ref = Vector3(surge, 0.0, yaw);
       break;
     }

@@ -13,10 +13,10 @@ namespace usv::control {
 
 struct ControllerOutput {
   Vector3 demand_pct = Vector3::Zero();
-  Vector3 force_ref = Vector3::Zero();   // tau_ref of the law
+  Vector3 force_ref = Vector3::Zero();    // tau_ref of the law
   Vector3 force_model = Vector3::Zero();  // f(demand) by the controller's model
   bool saturated = false;
-  VesselState predicted;                   // the state the law acted on
+  VesselState predicted;  // the state the law acted on
 };
 
 class Controller {

@@ -18,8 +18,8 @@ void declare(config::Schema& schema, GatewayParams& params);
 struct GatewayOutput {
   Vector3 demand_pct = Vector3::Zero();
   bool stale = false;
-  bool rejected = false;   // the last input was not finite and was dropped
-  bool rearmed = false;    // fresh demands arrived after a stale period
+  bool rejected = false;  // the last input was not finite and was dropped
+  bool rearmed = false;   // fresh demands arrived after a stale period
 };
 
 class JetGateway {

@@ -13,8 +13,8 @@ Vector3 transit_force(const TransitGains& g, const VesselState& s, double target
   const double ex = target_x_m - s.eta.x_m;
   const double ey = target_y_m - s.eta.y_m;
   const double distance = std::hypot(ex, ey);
-  const double psi_ref = guidance::pure_pursuit_heading(s.eta.x_m, s.eta.y_m, target_x_m,
-                                                        target_y_m);
+  const double psi_ref =
+      guidance::pure_pursuit_heading(s.eta.x_m, s.eta.y_m, target_x_m, target_y_m);
   const double e_psi = core::ssa(psi_ref - s.eta.psi_rad);
   // The heading-error term holds the throttle back until the bow points at the waypoint,
   // which keeps the USV from circling it (section 2.5.3).
@@ -36,8 +36,8 @@ Vector3 ApproachController::force(const VesselState& s, double target_x_m, doubl
   const double ex = target_x_m - s.eta.x_m;
   const double ey = target_y_m - s.eta.y_m;
   const double distance = std::hypot(ex, ey);
-  const double psi_ref = guidance::pure_pursuit_heading(s.eta.x_m, s.eta.y_m, target_x_m,
-                                                        target_y_m);
+  const double psi_ref =
+      guidance::pure_pursuit_heading(s.eta.x_m, s.eta.y_m, target_x_m, target_y_m);
   const double e_psi = core::ssa(psi_ref - s.eta.psi_rad);
   // sgn(Delta |e_p|): +1 moving away, -1 closing in, so the D term brakes the approach.
   double direction = 0.0;
@@ -49,8 +49,8 @@ Vector3 ApproachController::force(const VesselState& s, double target_x_m, doubl
   has_previous_ = true;
   distance_integral_ = std::clamp(distance_integral_ + dt_s * distance,
                                   -gains_.integral_limit_u_m_s, gains_.integral_limit_u_m_s);
-  heading_integral_ = std::clamp(heading_integral_ + dt_s * e_psi,
-                                 -gains_.integral_limit_psi_rad_s, gains_.integral_limit_psi_rad_s);
+  heading_integral_ = std::clamp(heading_integral_ + dt_s * e_psi, -gains_.integral_limit_psi_rad_s,
+                                 gains_.integral_limit_psi_rad_s);
   const double speed = std::hypot(s.nu.x(), s.nu.y());  // |e_p_dot| with e_p_dot = -[u, v]
   const double surge = gains_.K_d_u * speed * direction + gains_.K_p_u * distance +
                        gains_.K_i_u * distance_integral_;
@@ -74,8 +74,8 @@ Vector3 align_force(const AlignGains& g, const VesselState& s, const core::Pose2
 
 double SurgeSpeedPi::force(double u_ref_m_s, double u_m_s, double dt_s) {
   const double error = u_ref_m_s - u_m_s;
-  integral_m_ = std::clamp(integral_m_ + dt_s * error, -gains_.integral_limit_u_m,
-                           gains_.integral_limit_u_m);
+  integral_m_ =
+      std::clamp(integral_m_ + dt_s * error, -gains_.integral_limit_u_m, gains_.integral_limit_u_m);
   return gains_.K_p_u * error + gains_.K_i_u * integral_m_;
 }
 

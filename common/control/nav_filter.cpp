@@ -12,7 +12,8 @@ void declare(config::Schema& s, NavFilterParams& p) {
 }
 
 NavIngestFilter::NavIngestFilter(const NavFilterParams& params)
-    : params_(params), sway_(params.sway_time_constant_s),
+    : params_(params),
+      sway_(params.sway_time_constant_s),
       yaw_rate_(params.yaw_rate_time_constant_s) {}
 
 void NavIngestFilter::reset() {

@@ -67,9 +67,8 @@ void declare(config::Schema& s, ControlPreset& p) {
   });
   s.text("recovery_heading_law", p.recovery_heading_law, "pd", {"pd", "smc"},
          "heading law in the recovery run: PD of eq. 4.4 or SMC of eq. 4.8");
-  s.group("transit_limits", "demand bounds far from the AUV", [&](config::Schema& g) {
-    declare_limits(g, p.transit_limits, 80.0, 80.0, 80.0);
-  });
+  s.group("transit_limits", "demand bounds far from the AUV",
+          [&](config::Schema& g) { declare_limits(g, p.transit_limits, 80.0, 80.0, 80.0); });
   s.group("near_limits", "demand bounds for approach, alignment, lowering",
           [&](config::Schema& g) { declare_limits(g, p.near_limits, 80.0, 80.0, 80.0); });
   s.group("recovery_limits", "demand bounds for the recovery run and confirmation",

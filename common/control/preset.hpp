@@ -20,11 +20,11 @@ namespace usv::control {
 
 /// eq. 2.4, start of the initial phase (tables 2.4, 5.1a, 5.2a).
 struct TransitGains {
-  double K_p_u;      // surge per metre of distance [N/m]
-  double K_d_u;      // surge damping on u [N s/m] (added in table 5.1a)
-  double K_p_epsi;   // surge reduction per rad of heading error [N/rad]
-  double K_p_psi;    // yaw per rad of heading error [N m/rad]
-  double K_d_psi;    // yaw per rad/s of heading error rate [N m s/rad]
+  double K_p_u;     // surge per metre of distance [N/m]
+  double K_d_u;     // surge damping on u [N s/m] (added in table 5.1a)
+  double K_p_epsi;  // surge reduction per rad of heading error [N/rad]
+  double K_p_psi;   // yaw per rad of heading error [N m/rad]
+  double K_d_psi;   // yaw per rad/s of heading error rate [N m s/rad]
 };
 
 /// eq. 2.6, reaching the RV point (tables 2.5 left, 5.1b, 5.2b, with the integrals of 5.1b).
@@ -35,8 +35,8 @@ struct ApproachGains {
   double K_p_psi;
   double K_i_psi;  // on the integral of the heading error [N m/(rad s)]
   double K_d_psi;
-  double integral_limit_u_m_s;       // saturation of the distance integral [m s]
-  double integral_limit_psi_rad_s;   // saturation of the heading-error integral [rad s]
+  double integral_limit_u_m_s;      // saturation of the distance integral [m s]
+  double integral_limit_psi_rad_s;  // saturation of the heading-error integral [rad s]
 };
 
 /// eq. 2.7, alignment in 3 DOF (tables 2.5 right, 5.1c, 5.2c).
@@ -48,12 +48,12 @@ struct AlignGains {
 
 /// eq. 4.4, recovery: PI surge speed, PD heading (tables 4.1, 5.1d, 5.2d).
 struct RecoveryGains {
-  double K_p_u;   // [N s/m]
-  double K_i_u;   // [N/m]
+  double K_p_u;  // [N s/m]
+  double K_i_u;  // [N/m]
   double K_p_psi;
   double K_d_psi;
-  double u_ref_m_s;             // surge speed reference (-1 m/s in 4.4, -1.5 in 5.2)
-  double integral_limit_u_m;    // saturation of the speed-error integral [m]
+  double u_ref_m_s;           // surge speed reference (-1 m/s in 4.4, -1.5 in 5.2)
+  double integral_limit_u_m;  // saturation of the speed-error integral [m]
 };
 
 /// eq. 4.5-4.9 with tanh, the sliding-mode heading controller of control system 2 (table 4.2).

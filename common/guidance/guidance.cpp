@@ -44,8 +44,8 @@ double NonlinearIlos::course(double path_angle_rad, double cross_track_m, double
   const double delta = params_.lookahead_m;
   const double shifted = cross_track_m + params_.kappa * integral_m_;
   const double rate = delta * cross_track_m / (delta * delta + shifted * shifted);
-  integral_m_ = std::clamp(integral_m_ + dt_s * rate, -params_.integral_limit_m,
-                           params_.integral_limit_m);
+  integral_m_ =
+      std::clamp(integral_m_ + dt_s * rate, -params_.integral_limit_m, params_.integral_limit_m);
   return course_now(path_angle_rad, cross_track_m);
 }
 

@@ -39,6 +39,8 @@ AuvEstimate AuvTracker::estimate(core::TimeNs now_ns) const {
   e.nose.y_m += ve_ * e.age_s;
   e.velocity_north_m_s = vn_;
   e.velocity_east_m_s = ve_;
+  e.last_fix_ns = fix_ns_;
+  e.last_fix_nose = nose_;
   return e;
 }
 

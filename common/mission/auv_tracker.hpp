@@ -11,17 +11,19 @@
 namespace usv::mission {
 
 struct AuvTrackerParams {
-  double timeout_s = 10.0;          // no fix for this long: the estimate is invalid
-  double velocity_gain = 0.1;       // alpha-beta beta-like gain on the velocity [-]
+  double timeout_s = 10.0;     // no fix for this long: the estimate is invalid
+  double velocity_gain = 0.1;  // alpha-beta beta-like gain on the velocity [-]
 };
 void declare(config::Schema& schema, AuvTrackerParams& params);
 
 struct AuvEstimate {
   bool valid = false;
-  core::Pose2D nose;               // extrapolated to the query time with the drift velocity
+  core::Pose2D nose;  // extrapolated to the query time with the drift velocity
   double velocity_north_m_s = 0.0;
   double velocity_east_m_s = 0.0;
-  double age_s = 0.0;              // since the last fix
+  double age_s = 0.0;            // since the last fix
+  core::TimeNs last_fix_ns = 0;  // stamp of the last fix
+  core::Pose2D last_fix_nose;    // the last fix as received (no extrapolation)
 };
 
 class AuvTracker {

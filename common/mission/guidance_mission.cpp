@@ -46,8 +46,12 @@ void declare(config::Schema& s, MissionParams& p) {
            "a recovery run longer than this aborts");
   s.number("confirm_speed_m_s", p.confirm_speed_m_s, 0.3, {0.0, 2.0}, "m/s",
            "confirmation: slow forward speed (section 6.3)");
+  s.number("confirm_settle_s", p.confirm_settle_s, 4.0, {0.0, 60.0}, "s",
+           "confirmation: time to stop reversing and start forward before judging");
   s.number("confirm_duration_s", p.confirm_duration_s, 10.0, {0.5, 300.0}, "s",
            "confirmation: the distance to the AUV must stay constant this long");
+  s.integer("confirm_min_fixes", p.confirm_min_fixes, 3, {1, 1000}, "-",
+            "confirmation: AUV fixes that must agree before declaring the AUV latched");
   s.number("confirm_tolerance_m", p.confirm_tolerance_m, 0.7, {0.01, 20.0}, "m",
            "confirmation: allowed change of the tip-to-nose distance");
   s.integer("max_attempts", p.max_attempts, 3, {1, 100}, "-",
@@ -58,8 +62,8 @@ void declare(config::Schema& s, MissionParams& p) {
            "RETURN and CONFIRM inside this distance of the AUV keep the jets at idle (2.1.2)");
   s.flag("steer_tip", p.steer_tip, false,
          "guide the Stinger tip instead of the USV origin in the recovery run (section 6.3)");
-  s.number("heading_rate_time_constant_s", p.heading_rate_time_constant_s, 1.0, {0.0, 30.0},
-           "s", "low-pass on psi_ref_dot from differencing psi_ref (eq. 4.4)");
+  s.number("heading_rate_time_constant_s", p.heading_rate_time_constant_s, 1.0, {0.0, 30.0}, "s",
+           "low-pass on psi_ref_dot from differencing psi_ref (eq. 4.4)");
 }
 
 namespace {
@@ -191,6 +195,12 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
   MissionDiagnostics& diag = out.diagnostics;
   const core::Pose2D& usv = in.usv.eta;
   const core::Pose2D tip = tip_of(usv);
+  // The tip's recent track, so that an AUV fix can be compared with where the tip was when
+  // the fix was taken (fixes are slower than nav samples and arrive late).
+  tip_history_.emplace_back(in.t_ns, tip);
+  while (tip_history_.size() > 1 && core::to_seconds(in.t_ns - tip_history_.front().first) > 10.0) {
+    tip_history_.pop_front();
+  }
   if (in.auv.valid) {
     const guidance::PathCoordinates tip_pc = guidance::path_coordinates(
         in.auv.nose.x_m, in.auv.nose.y_m, in.auv.nose.psi_rad, tip.x_m, tip.y_m);
@@ -235,8 +245,8 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
         enter(Phase::kApproach, in, "drifted away from the RV pose during alignment", out);
         break;
       }
-      const bool ok = d < params_.align_position_m &&
-                      heading_error < core::deg2rad(params_.align_heading_deg);
+      const bool ok =
+          d < params_.align_position_m && heading_error < core::deg2rad(params_.align_heading_deg);
       if (!ok) {
         align_ok_since_ns_ = -1;
       } else if (align_ok_since_ns_ < 0) {
@@ -257,12 +267,11 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
         enter(Phase::kReturn, in, "abort: AUV track lost", out);
         break;
       }
-      const double auv_turn =
-          std::abs(core::ssa(in.auv.nose.psi_rad - attempt_auv_.psi_rad));
+      const double auv_turn = std::abs(core::ssa(in.auv.nose.psi_rad - attempt_auv_.psi_rad));
       const double since_s = core::to_seconds(in.t_ns - attempt_start_ns_);
-      const double shift = distance(in.auv.nose.x_m, in.auv.nose.y_m,
-                                    attempt_auv_.x_m + attempt_auv_vn_ * since_s,
-                                    attempt_auv_.y_m + attempt_auv_ve_ * since_s);
+      const double shift =
+          distance(in.auv.nose.x_m, in.auv.nose.y_m, attempt_auv_.x_m + attempt_auv_vn_ * since_s,
+                   attempt_auv_.y_m + attempt_auv_ve_ * since_s);
       // Predicted sideways error at contact: extrapolate the tip's cross-track motion over
       // the time it needs to close the remaining distance (section 6.3's abort scheme).
       const double c = std::cos(usv.psi_rad);
@@ -292,18 +301,38 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
         enter(Phase::kReturn, in, "abort: recovery run took too long", out);
       }
       if (phase_ == Phase::kConfirm) {
-        confirm_distance_m_ = distance(tip.x_m, tip.y_m, in.auv.nose.x_m, in.auv.nose.y_m);
+        confirm_distance_m_ = -1.0;
+        confirm_fixes_ = 0;
+        confirm_last_fix_ns_ = 0;
         confirm_heading_rad_ = usv.psi_rad;
       }
       break;
     }
     case Phase::kConfirm: {
-      const double d = in.auv.valid
-                           ? distance(tip.x_m, tip.y_m, in.auv.nose.x_m, in.auv.nose.y_m)
-                           : 1e9;
-      if (std::abs(d - confirm_distance_m_) > params_.confirm_tolerance_m) {
+      // Section 6.3: drive slowly forward; a latched AUV keeps its distance to the tip. Each
+      // fresh fix is compared with the tip where it was at the fix's stamp.
+      if (!in.auv.valid) {
+        enter(Phase::kReturn, in, "not latched: AUV track lost during confirmation", out);
+        break;
+      }
+      if (in_phase_s < params_.confirm_settle_s || in.auv.last_fix_ns == confirm_last_fix_ns_ ||
+          in.auv.last_fix_ns < phase_entered_ns_) {
+        break;
+      }
+      confirm_last_fix_ns_ = in.auv.last_fix_ns;
+      core::Pose2D tip_then = tip;
+      for (const auto& [t_ns, pose] : tip_history_) {
+        if (t_ns <= in.auv.last_fix_ns) tip_then = pose;
+      }
+      const double d =
+          distance(tip_then.x_m, tip_then.y_m, in.auv.last_fix_nose.x_m, in.auv.last_fix_nose.y_m);
+      if (confirm_distance_m_ < 0.0) {
+        confirm_distance_m_ = d;
+        confirm_fixes_ = 1;
+      } else if (std::abs(d - confirm_distance_m_) > params_.confirm_tolerance_m) {
         enter(Phase::kReturn, in, "not latched: the distance to the AUV changed", out);
-      } else if (in_phase_s >= params_.confirm_duration_s) {
+      } else if (++confirm_fixes_ >= params_.confirm_min_fixes &&
+                 in_phase_s >= params_.confirm_settle_s + params_.confirm_duration_s) {
         enter(Phase::kRecovered, in, "latched: the distance to the AUV stayed constant", out);
       }
       break;

@@ -11,6 +11,7 @@
 //   An attempt aborts to RETURN when the predicted sideways error at contact or a change of the
 //   AUV's pose passes its threshold, or when confirmation fails; RETURN goes back to the RV
 //   point and retries; after max_attempts, SAFE_STOP. Every transition carries its reason.
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,46 +30,48 @@ namespace usv::mission {
 enum class StingerCommand : std::uint8_t { kNone = 0, kLower = 1, kRaise = 2 };
 
 struct MissionParams {
-  double waypoint_accept_m;       // an intermediate waypoint counts as reached within this
-  double approach_switch_m;       // TRANSIT -> APPROACH within this distance of the RV point
-  double align_switch_m;          // APPROACH -> ALIGN within this distance
-  double align_exit_m;            // ALIGN -> APPROACH when the USV drifts this far off
-  double align_position_m;        // table 2.6, WP 5: 1.2 m
-  double align_heading_deg;       // table 2.6, WP 5: 2.9 deg
-  double align_dwell_s;           // the thresholds must hold this long
-  bool rv_line;                   // section 6.3: align anywhere on the RV line
-  double rv_line_half_length_m;   // the RV line spans rv_distance +- this
-  double rv_lateral_offset_m;     // RV point shifted to starboard of the AUV axis (fig. 5.10)
-  double pp_switch_m;             // RECOVERY_RUN: ILOS -> pure pursuit when the tip is this close
-  double contact_m;               // tip within this of the nose plane: contact, CONFIRM
-  double abort_sideways_m;        // abort when the predicted sideways error at contact exceeds it
-  double abort_window_far_m;      // ... evaluated while the tip is closer than this
-  double abort_window_near_m;     // ... and farther than this
-  double abort_auv_heading_deg;   // abort when the AUV turned this much since the attempt began
-  double abort_auv_shift_m;       // ... or moved this far off its drift since then
-  double attempt_timeout_s;       // an attempt (recovery run) longer than this aborts
-  double confirm_speed_m_s;       // CONFIRM: slow forward speed reference
-  double confirm_duration_s;      // CONFIRM: how long the distance must stay constant
-  double confirm_tolerance_m;     // CONFIRM: allowed change of the tip-to-nose distance
-  int max_attempts;               // then SAFE_STOP
-  double mission_timeout_s;       // then SAFE_STOP
-  double idle_radius_m;           // RETURN/CONFIRM inside this radius: demands held at idle
-  bool steer_tip;                 // improvement: ILOS/PP on the Stinger tip, not the CO
+  double waypoint_accept_m;      // an intermediate waypoint counts as reached within this
+  double approach_switch_m;      // TRANSIT -> APPROACH within this distance of the RV point
+  double align_switch_m;         // APPROACH -> ALIGN within this distance
+  double align_exit_m;           // ALIGN -> APPROACH when the USV drifts this far off
+  double align_position_m;       // table 2.6, WP 5: 1.2 m
+  double align_heading_deg;      // table 2.6, WP 5: 2.9 deg
+  double align_dwell_s;          // the thresholds must hold this long
+  bool rv_line;                  // section 6.3: align anywhere on the RV line
+  double rv_line_half_length_m;  // the RV line spans rv_distance +- this
+  double rv_lateral_offset_m;    // RV point shifted to starboard of the AUV axis (fig. 5.10)
+  double pp_switch_m;            // RECOVERY_RUN: ILOS -> pure pursuit when the tip is this close
+  double contact_m;              // tip within this of the nose plane: contact, CONFIRM
+  double abort_sideways_m;       // abort when the predicted sideways error at contact exceeds it
+  double abort_window_far_m;     // ... evaluated while the tip is closer than this
+  double abort_window_near_m;    // ... and farther than this
+  double abort_auv_heading_deg;  // abort when the AUV turned this much since the attempt began
+  double abort_auv_shift_m;      // ... or moved this far off its drift since then
+  double attempt_timeout_s;      // an attempt (recovery run) longer than this aborts
+  double confirm_speed_m_s;      // CONFIRM: slow forward speed reference
+  double confirm_settle_s;       // CONFIRM: time to stop and reverse before judging
+  double confirm_duration_s;     // CONFIRM: how long the distance must stay constant
+  int confirm_min_fixes;         // CONFIRM: AUV fixes needed to judge
+  double confirm_tolerance_m;    // CONFIRM: allowed change of the tip-to-nose distance
+  int max_attempts;              // then SAFE_STOP
+  double mission_timeout_s;      // then SAFE_STOP
+  double idle_radius_m;          // RETURN/CONFIRM inside this radius: demands held at idle
+  bool steer_tip;                // improvement: ILOS/PP on the Stinger tip, not the CO
   double heading_rate_time_constant_s;  // low-pass on the finite-difference psi_ref_dot
 };
 void declare(config::Schema& schema, MissionParams& params);
 
 struct MissionInput {
   core::TimeNs t_ns = 0;
-  control::VesselState usv;  // from the nav_ingest filter
-  AuvEstimate auv;           // from the auv_tracker
+  control::VesselState usv;       // from the nav_ingest filter
+  AuvEstimate auv;                // from the auv_tracker
   double stinger_fraction = 0.0;  // 0 raised .. 1 submerged (stinger/state)
 };
 
 /// Quantities the mission computed, for logs, tests and campaign statistics.
 struct MissionDiagnostics {
-  double tip_along_m = 0.0;   // tip ahead of the AUV nose along the AUV axis
-  double tip_cross_m = 0.0;   // tip to starboard of the AUV axis
+  double tip_along_m = 0.0;  // tip ahead of the AUV nose along the AUV axis
+  double tip_cross_m = 0.0;  // tip to starboard of the AUV axis
   double predicted_sideways_m = 0.0;
   double distance_to_target_m = 0.0;
   double distance_to_auv_m = 0.0;  // USV origin to AUV nose
@@ -121,10 +124,13 @@ class GuidanceMission {
   std::vector<core::Pose2D> path_;
   std::size_t waypoint_index_ = 0;
   core::TimeNs align_ok_since_ns_ = -1;
-  core::Pose2D attempt_auv_;               // AUV nose at the start of the attempt
+  core::Pose2D attempt_auv_;  // AUV nose at the start of the attempt
   double attempt_auv_vn_ = 0.0, attempt_auv_ve_ = 0.0;
   core::TimeNs attempt_start_ns_ = 0;
-  double confirm_distance_m_ = 0.0;
+  double confirm_distance_m_ = -1.0;  // at the first fix after settling; -1: not yet
+  int confirm_fixes_ = 0;
+  core::TimeNs confirm_last_fix_ns_ = 0;
+  std::deque<std::pair<core::TimeNs, core::Pose2D>> tip_history_;  // to meet fixes in time
   double confirm_heading_rad_ = 0.0;
   bool has_previous_heading_ref_ = false;
   double previous_heading_ref_ = 0.0;

@@ -1,0 +1,207 @@
+#include "lockstep/runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "control/controller.hpp"
+#include "control/gateway.hpp"
+#include "control/nav_filter.hpp"
+#include "core/angles.hpp"
+#include "core/random.hpp"
+#include "mission/auv_tracker.hpp"
+#include "mission/guidance_mission.hpp"
+#include "planner/zones.hpp"
+#include "sim/simulator.hpp"
+
+namespace usv::lockstep {
+namespace {
+
+// Random stream of the run's initial conditions (the simulator uses streams 1-4).
+constexpr std::uint64_t kStartStream = 101;
+
+sim::StingerCommand to_sim(mission::StingerCommand command) {
+  switch (command) {
+    case mission::StingerCommand::kLower:
+      return sim::StingerCommand::kLower;
+    case mission::StingerCommand::kRaise:
+      return sim::StingerCommand::kRaise;
+    case mission::StingerCommand::kNone:
+      break;
+  }
+  return sim::StingerCommand::kNone;
+}
+
+const char* outcome_name(sim::ContactOutcome outcome) {
+  switch (outcome) {
+    case sim::ContactOutcome::kLatched:
+      return "latched";
+    case sim::ContactOutcome::kMiss:
+      return "miss";
+    case sim::ContactOutcome::kCollision:
+      return "collision";
+  }
+  return "unknown";
+}
+
+std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
+                                    const core::Pose2D& auv_nose) {
+  const ScenarioParams& sp = setup.scenario.params;
+  planner::GeometryParams geometry = sp.planner_geometry;
+  geometry.rv_distance_m = setup.preset.rv_distance_m;
+  // The planner's AUV pose sits auv_nose_offset_m behind the nose.
+  core::Pose2D auv = auv_nose;
+  auv.x_m -= geometry.auv_nose_offset_m * std::cos(auv_nose.psi_rad);
+  auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
+  const planner::AuvFrame frame(auv, geometry);
+  const planner::ZonePlan plan = planner::plan_zone_waypoints(usv, frame, sp.planner_zones);
+  std::vector<core::Pose2D> path = plan.escape;
+  path.insert(path.end(), plan.waypoints.begin(), plan.waypoints.end());
+  return path;
+}
+
+}  // namespace
+
+RunSetup make_setup(const Scenario& scenario, const control::ControlPreset& preset) {
+  RunSetup setup{scenario, preset, model::load_vessel(scenario.vessel_path), {}};
+  setup.controller_vessel = setup.vessel;
+  setup.controller_vessel.raised.I_z *= scenario.params.controller_model.I_z_scale;
+  setup.controller_vessel.submerged.I_z *= scenario.params.controller_model.I_z_scale;
+  return setup;
+}
+
+RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOptions& options) {
+  const ScenarioParams& sp = setup.scenario.params;
+  RunResult result;
+  result.seed = seed;
+
+  // Initial conditions from the run's seed: the AUV at the origin with a random heading, the
+  // USV 150-400 m away at any bearing and heading, and the disturbance directions.
+  core::RandomStream draw(seed, kStartStream);
+  const double auv_heading = draw.uniform(-core::kPi, core::kPi);
+  const double start_distance = draw.uniform(sp.start.min_distance_m, sp.start.max_distance_m);
+  const double start_bearing = draw.uniform(-core::kPi, core::kPi);
+  const double start_heading = draw.uniform(-core::kPi, core::kPi);
+  const double force_direction_deg = draw.uniform(0.0, 360.0);
+  const double current_direction_deg = draw.uniform(0.0, 360.0);
+  sim::SimParams sim_params = sp.sim;
+  if (sp.start.random_force_direction) sim_params.world_force.direction_deg = force_direction_deg;
+  if (sp.start.random_current_direction) sim_params.current.direction_deg = current_direction_deg;
+  result.start_distance_m = start_distance;
+  result.start_bearing_deg = core::rad2deg(start_bearing);
+
+  sim::Simulator simulator(setup.vessel, sim_params, seed);
+  const core::Pose2D auv_start{0.0, 0.0, auv_heading};
+  simulator.reset(model::Vector3(start_distance * std::cos(start_bearing),
+                                 start_distance * std::sin(start_bearing), start_heading),
+                  model::Vector3::Zero(), auv_start);
+
+  control::NavIngestFilter nav_filter(sp.nav_filter);
+  mission::AuvTracker tracker(sp.tracker);
+  mission::GuidanceMission mission(sp.mission, setup.preset, setup.vessel.stinger);
+  control::Controller controller(setup.preset, setup.controller_vessel, sp.predictor);
+  control::JetGateway gateway;
+
+  model::Vector3 pending_demand = model::Vector3::Zero();
+  sim::StingerCommand pending_stinger = sim::StingerCommand::kNone;
+  std::size_t contacts_seen = 0;
+  const double dt = sim_params.io_period_s;
+  const double time_limit_s = sp.mission.mission_timeout_s + 5.0;
+  double terminal_since_s = -1.0;
+  if (options.trace) {
+    *options.trace << "t_s,phase,attempt,x_m,y_m,psi_deg,u,v,r,demand_x,demand_y,demand_n,"
+                      "tip_along_m,tip_cross_m,predicted_sideways_m,heading_ref_deg,"
+                      "auv_x_m,auv_y_m,auv_psi_deg,stinger_fraction\n";
+  }
+
+  while (true) {
+    // Sample k, taken at t_k.
+    const sim::NavMeasurement nav = simulator.navigation();
+    const double t_s = core::to_seconds(nav.stamp_ns);
+    const core::Pose2D eta{nav.eta.x(), nav.eta.y(), nav.eta.z()};
+    const control::VesselState state = nav_filter.step(nav.stamp_ns, eta, nav.nu);
+    if (const auto fix = simulator.auv_fix()) tracker.fix(fix->stamp_ns, fix->nose);
+    mission::MissionInput input{nav.stamp_ns, state, tracker.estimate(nav.stamp_ns),
+                                simulator.stinger_fraction()};
+    const mission::MissionOutput out = mission.step(input);
+    if (out.plan_requested && sp.zone_waypoints && input.auv.valid &&
+        out.phase == mission::Phase::kTransit) {
+      mission.set_path(zone_path(setup, eta, input.auv.nose));
+    }
+    const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
+    gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);
+
+    // Metrics of this tick.
+    result.max_abs_demand_pct =
+        std::max(result.max_abs_demand_pct, control.demand_pct.cwiseAbs().maxCoeff());
+    const core::Pose2D nose = simulator.auv_nose();
+    const model::Vector3 usv = simulator.usv_eta();
+    const double c = std::cos(usv.z()), s = std::sin(usv.z());
+    const double outlet_x = usv.x() + c * sp.sim.auv.jet_outlet_x_m;
+    const double outlet_y = usv.y() + s * sp.sim.auv.jet_outlet_x_m;
+    const double to_auv_x = nose.x_m - outlet_x, to_auv_y = nose.y_m - outlet_y;
+    if (std::hypot(to_auv_x, to_auv_y) < options.near_auv_radius_m && !simulator.auv_latched()) {
+      const sim::JetState jets = simulator.jets();
+      if (sim::throttle_above_idle(jets, sp.sim.jets) > 0.0) {
+        result.near_auv_above_idle_s += dt;
+        // Buckets ahead push the USV forward and send the stream astern; astern, forward.
+        const double bucket = 0.5 * (jets.bucket[0] + jets.bucket[1]);
+        const double stream_sign = bucket >= 0.0 ? -1.0 : 1.0;  // along BODY x
+        if (stream_sign * (c * to_auv_x + s * to_auv_y) > 0.0) {
+          result.near_auv_wash_toward_auv_s += dt;
+        }
+      }
+    }
+    if (options.trace) {
+      *options.trace << t_s << ',' << mission::phase_name(out.phase) << ',' << out.attempt << ','
+                     << eta.x_m << ',' << eta.y_m << ',' << core::rad2deg(eta.psi_rad) << ','
+                     << state.nu.x() << ',' << state.nu.y() << ',' << state.nu.z() << ','
+                     << control.demand_pct.x() << ',' << control.demand_pct.y() << ','
+                     << control.demand_pct.z() << ',' << out.diagnostics.tip_along_m << ','
+                     << out.diagnostics.tip_cross_m << ',' << out.diagnostics.predicted_sideways_m
+                     << ',' << core::rad2deg(out.reference.heading_ref_rad) << ',' << nose.x_m
+                     << ',' << nose.y_m << ',' << core::rad2deg(nose.psi_rad) << ','
+                     << simulator.stinger_fraction() << '\n';
+    }
+
+    if (mission::is_terminal(out.phase)) {
+      if (terminal_since_s < 0.0) terminal_since_s = t_s;
+      // Let the Stinger command and the last demands take effect, then stop.
+      if (t_s - terminal_since_s > 2.0) break;
+    }
+    if (t_s > time_limit_s) break;
+
+    // Tick k+1 applies what sample k produced.
+    simulator.step(pending_demand, pending_stinger);
+    pending_demand = gateway.output(simulator.now()).demand_pct;
+    pending_stinger = to_sim(out.stinger);
+    const auto& contacts = simulator.contacts();
+    for (; contacts_seen < contacts.size(); ++contacts_seen) {
+      const sim::ContactEvent& e = contacts[contacts_seen];
+      ContactRecord record;
+      record.t_s = core::to_seconds(e.t_ns);
+      record.attempt = mission.attempt();
+      record.outcome = outcome_name(e.outcome);
+      record.latched = e.outcome == sim::ContactOutcome::kLatched;
+      record.sideways_error_m = e.sideways_error_m;
+      record.heading_error_deg = e.heading_error_deg;
+      record.closing_speed_ms = e.closing_speed_ms;
+      result.contacts.push_back(record);
+    }
+  }
+
+  result.final_phase = mission::phase_name(mission.phase());
+  result.attempts = mission.attempt();
+  const bool says_recovered = mission.phase() == mission::Phase::kRecovered;
+  result.recovered = says_recovered && simulator.auv_latched();
+  result.false_confirm = says_recovered && !simulator.auv_latched();
+  result.time_s = terminal_since_s >= 0.0 ? terminal_since_s : core::to_seconds(simulator.now());
+  for (const mission::Transition& t : mission.transitions()) {
+    result.transitions.push_back(TransitionRecord{core::to_seconds(t.t_ns),
+                                                  mission::phase_name(t.from),
+                                                  mission::phase_name(t.to), t.attempt, t.reason});
+  }
+  return result;
+}
+
+}  // namespace usv::lockstep
