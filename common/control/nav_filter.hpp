@@ -13,6 +13,11 @@ struct NavFilterParams {
   bool low_pass_enabled = true;
   double sway_time_constant_s = 0.3;
   double yaw_rate_time_constant_s = 0.3;
+  bool wave_notch_enabled = false;    // improvement: notch the wave band out of r
+  double wave_frequency_rad_s = 1.4;  // table 3.2 omega_n
+  double wave_notch_zeta_zero = 0.05;
+  double wave_notch_zeta_pole = 0.7;
+  double sample_period_s = 0.1;
 };
 void declare(config::Schema& schema, NavFilterParams& params);
 
@@ -26,6 +31,7 @@ class NavIngestFilter {
   NavFilterParams params_;
   LowPassFilter sway_;
   LowPassFilter yaw_rate_;
+  NotchFilter yaw_rate_notch_;
   bool has_previous_ = false;
   core::TimeNs previous_ns_ = 0;
 };

@@ -185,6 +185,7 @@ std::string campaign_json(const CampaignSpec& spec, const std::vector<RunResult>
   w.text("preset", spec.preset);
   w.integer("base_seed", static_cast<std::int64_t>(spec.base_seed));
   w.integer("runs_total", spec.runs);
+  w.text("overrides", spec.overrides);
   w.integer("max_attempts", max_attempts);
   w.begin_array("runs");
   for (const RunResult& r : runs) {
@@ -274,6 +275,7 @@ std::vector<RunResult> read_campaign_json(const std::string& path, CampaignSpec&
   spec.preset = root["preset"].as<std::string>();
   spec.base_seed = root["base_seed"].as<std::uint64_t>();
   spec.runs = root["runs_total"].as<int>();
+  spec.overrides = root["overrides"].as<std::string>();
   max_attempts = root["max_attempts"].as<int>();
   std::vector<RunResult> runs;
   for (const YAML::Node& n : root["runs"]) {

@@ -17,7 +17,8 @@ struct CampaignSpec {
   std::string scenario;  // name (file stem)
   std::string preset;
   std::uint64_t base_seed = 1;
-  int runs = 1;  // in the whole campaign
+  int runs = 1;           // in the whole campaign
+  std::string overrides;  // YAML overrides applied to the scenario (--set)
 };
 
 /// A proportion with its 95 % Wilson score interval.

@@ -38,12 +38,15 @@ void declare(config::Schema& s, ScenarioParams& p) {
   s.group("planner_zones", p.planner_zones, "initial-phase planner zones (figure 4.2)");
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const std::string& overrides) {
   Scenario scenario;
   scenario.path = path;
   const std::filesystem::path file(path);
   scenario.name = file.stem().string();
-  scenario.params = config::load_params<ScenarioParams>(path);
+  config::Schema schema;
+  declare(schema, scenario.params);
+  config::load_file(path, schema);
+  if (!overrides.empty()) config::load_text(overrides, "--set", schema);
   const std::filesystem::path folder = file.parent_path();
   scenario.presets_dir = (folder / ".." / "presets").lexically_normal().string();
   scenario.vessel_path = (folder / scenario.params.vessel_file).lexically_normal().string();

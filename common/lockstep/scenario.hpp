@@ -55,6 +55,8 @@ struct Scenario {
   std::string vessel_path;
   ScenarioParams params;
 };
-Scenario load_scenario(const std::string& path);
+/// Loads a scenario file, then applies `overrides` (YAML text with the same keys, e.g.
+/// "{mission: {max_attempts: 5}}") on top; throws config::ConfigError.
+Scenario load_scenario(const std::string& path, const std::string& overrides = "");
 
 }  // namespace usv::lockstep

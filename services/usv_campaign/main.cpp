@@ -1,5 +1,6 @@
 // usv-campaign: Monte Carlo campaigns of whole recovery missions in lockstep (DESIGN.md
 // section 4, way 3). A thin command-line adapter over common/lockstep.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -53,7 +54,7 @@ int write_output(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   std::string scenario_path, json_path, preset_name, shard_text = "0/1", merge_list,
-                                                     seed_text = "1", trace_path;
+                                                     seed_text = "1", trace_path, overrides;
   int runs = 100;
   int jobs = 1;
   bool quiet = false;
@@ -75,6 +76,8 @@ int main(int argc, char** argv) {
               "merge shard JSON files (comma-separated) into --json instead of running", "FILES");
   args.option("--trace", trace_path, "write a per-tick CSV of the single run --seed S (--runs 1)",
               "FILE");
+  args.option("--set", overrides,
+              "YAML overrides of the scenario, e.g. \"{mission: {max_attempts: 5}}\"", "YAML");
   args.flag("--quiet", quiet, "no progress line");
   args.epilog(
       "Examples:\n"
@@ -103,7 +106,8 @@ int main(int argc, char** argv) {
           max_attempts = part_attempts;
           first = false;
         } else if (part.scenario != spec.scenario || part.preset != spec.preset ||
-                   part.base_seed != spec.base_seed || part.runs != spec.runs) {
+                   part.base_seed != spec.base_seed || part.runs != spec.runs ||
+                   part.overrides != spec.overrides) {
           std::cerr << "usv-campaign: " << file << " belongs to another campaign\n";
           return 1;
         }
@@ -137,12 +141,12 @@ int main(int argc, char** argv) {
       std::cerr << "usv-campaign: --seed wants a non-negative integer, got '" << seed_text << "'\n";
       return 2;
     }
-    const usv::lockstep::Scenario scenario = usv::lockstep::load_scenario(scenario_path);
+    const usv::lockstep::Scenario scenario = usv::lockstep::load_scenario(scenario_path, overrides);
     if (preset_name.empty()) preset_name = scenario.params.preset;
     const usv::control::ControlPreset preset =
         usv::control::load_preset(scenario.presets_dir, preset_name);
     const usv::lockstep::RunSetup setup = usv::lockstep::make_setup(scenario, preset);
-    usv::lockstep::CampaignSpec spec{scenario.name, preset_name, seed, runs};
+    usv::lockstep::CampaignSpec spec{scenario.name, preset_name, seed, runs, overrides};
     const int max_attempts = scenario.params.mission.max_attempts;
 
     if (!trace_path.empty()) {

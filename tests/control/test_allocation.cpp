@@ -1,0 +1,68 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "control/allocation.hpp"
+#include "core/random.hpp"
+
+using namespace usv;
+using control::AllocationMode;
+using control::Vector3;
+
+namespace {
+const control::DemandLimits kBounds{80.0, 80.0, 80.0};
+double relative_error(double got, double want) {
+  return std::abs(got - want) / std::max(std::abs(want), 1.0);
+}
+}  // namespace
+
+TEST(Allocation, InvertsTheModelWithinOnePercentInsideTheBounds) {
+  // Forces produced by random demands inside the bounds must be reproduced within 1 %.
+  core::RandomStream random(7, 1);
+  for (const auto& params :
+       {model::raised_stinger_table_2_3(), model::submerged_stinger_table_2_2()}) {
+    const model::HydroModel model(params);
+    for (int i = 0; i < 500; ++i) {
+      const Vector3 demand(random.uniform(-79, 79), random.uniform(-79, 79),
+                           random.uniform(-79, 79));
+      const Vector3 force = model.thrust(demand);
+      const auto result = control::allocate(model, force, kBounds, AllocationMode::kFull);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_LT(relative_error(result.force[k], force[k]), 0.01)
+            << "axis " << k << " demand " << demand.transpose();
+      }
+    }
+  }
+}
+
+TEST(Allocation, SurgeYawModeKeepsSwayDemandAtZero) {
+  const model::HydroModel model(model::submerged_stinger_table_2_2());
+  const Vector3 demand(-60.0, 0.0, 35.0);
+  const Vector3 force = model.thrust(demand);
+  const auto result = control::allocate(model, Vector3(force.x(), 12345.0, force.z()), kBounds,
+                                        AllocationMode::kSurgeYaw);
+  EXPECT_DOUBLE_EQ(result.demand_pct.y(), 0.0);
+  EXPECT_NEAR(result.demand_pct.x(), -60.0, 0.6);
+  EXPECT_NEAR(result.demand_pct.z(), 35.0, 0.35);
+  EXPECT_FALSE(result.saturated);
+}
+
+TEST(Allocation, SaturatesAtTheBoundsOutsideThem) {
+  const model::HydroModel model(model::raised_stinger_table_2_3());
+  const auto big =
+      control::allocate(model, Vector3(1e6, 0.0, -1e6), kBounds, AllocationMode::kSurgeYaw);
+  EXPECT_DOUBLE_EQ(big.demand_pct.x(), 80.0);
+  EXPECT_DOUBLE_EQ(big.demand_pct.z(), -80.0);
+  EXPECT_TRUE(big.saturated);
+  const control::DemandLimits near{60.0, 30.0, 60.0};
+  const auto sway = control::allocate(model, Vector3(0.0, 1e5, 0.0), near, AllocationMode::kFull);
+  EXPECT_LE(std::abs(sway.demand_pct.y()), 30.0);
+  EXPECT_LE(std::abs(sway.demand_pct.z()), 60.0);
+  EXPECT_DOUBLE_EQ(sway.demand_pct.y(), 30.0);
+}
+
+TEST(Allocation, ZeroForceGivesZeroDemand) {
+  const model::HydroModel model(model::submerged_stinger_table_2_2());
+  const auto r = control::allocate(model, Vector3::Zero(), kBounds, AllocationMode::kFull);
+  EXPECT_LT(r.demand_pct.cwiseAbs().maxCoeff(), 1e-9);
+}
