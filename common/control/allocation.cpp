@@ -23,7 +23,8 @@ double residual_norm(const model::HydroModel& model, const Vector3& demand, cons
 
 AllocationResult allocate(const model::HydroModel& model, const Vector3& force_ref,
                           const DemandLimits& limits, AllocationMode mode) {
-  const Vector3 bound = limits.as_vector();
+  const Vector3 upper = limits.upper();
+  const Vector3 lower = limits.lower();
   // Rows of eq. 2.5 that are matched and demands that are free.
   const std::array<bool, 3> rows = mode == AllocationMode::kFull
                                        ? std::array<bool, 3>{true, true, true}
@@ -57,8 +58,8 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
       bool changed = false;
       for (int col = 0; col < 3; ++col) {
         if (!free[col]) continue;
-        const bool at_upper = demand[col] >= bound[col] - 1e-12 && step[col] > 0.0;
-        const bool at_lower = demand[col] <= -bound[col] + 1e-12 && step[col] < 0.0;
+        const bool at_upper = demand[col] >= upper[col] - 1e-12 && step[col] > 0.0;
+        const bool at_lower = demand[col] <= lower[col] + 1e-12 && step[col] < 0.0;
         if (at_upper || at_lower) {
           free[col] = false;
           changed = true;
@@ -74,7 +75,7 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
       candidate = demand + scale * step;
       for (int col = 0; col < 3; ++col) {
         candidate[col] =
-            free[col] ? std::clamp(candidate[col], -bound[col], bound[col]) : demand[col];
+            free[col] ? std::clamp(candidate[col], lower[col], upper[col]) : demand[col];
       }
       candidate_cost = residual_norm(model, candidate, force_ref, rows);
       if (candidate_cost <= cost) break;
@@ -89,7 +90,9 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
   result.demand_pct = demand;
   result.force = model.thrust(demand);
   for (int col = 0; col < 3; ++col) {
-    if (usable[col] && std::abs(demand[col]) >= bound[col] - 1e-9) result.saturated = true;
+    if (usable[col] && (demand[col] >= upper[col] - 1e-9 || demand[col] <= lower[col] + 1e-9)) {
+      result.saturated = true;
+    }
   }
   return result;
 }

@@ -26,11 +26,13 @@ Controller::Controller(const ControlPreset& preset, const model::VesselParams& m
       vessel_(model),
       predictor_(predictor),
       approach_(preset.approach),
+      align_(preset.align),
       surge_pi_(preset.recovery),
       heading_smc_(preset.smc) {}
 
 void Controller::reset_integrators() {
   approach_.reset();
+  align_.reset();
   surge_pi_.reset();
   heading_smc_.reset();
 }
@@ -68,7 +70,7 @@ ControllerOutput Controller::step(const Reference& ref, const VesselState& measu
       out.force_ref = approach_.force(s, ref.target.x_m, ref.target.y_m, dt);
       break;
     case ControlLaw::kAlign:
-      out.force_ref = align_force(preset_.align, s, ref.target);
+      out.force_ref = align_.force(s, ref.target, dt);
       mode = AllocationMode::kFull;
       break;
     case ControlLaw::kSpeedHeading: {

@@ -34,6 +34,7 @@ class Controller {
   model::Vessel vessel_;
   StatePredictor predictor_;
   ApproachController approach_;
+  AlignController align_;
   SurgeSpeedPi surge_pi_;
   HeadingSmc heading_smc_;
   std::uint32_t phase_sequence_ = 0;

@@ -17,8 +17,7 @@ void JetGateway::receive(const Vector3& demand_pct, const DemandLimits& limits,
     return;
   }
   last_rejected_ = false;
-  const Vector3 bound = limits.as_vector();
-  demand_pct_ = demand_pct.cwiseMax(-bound).cwiseMin(bound);
+  demand_pct_ = demand_pct.cwiseMax(limits.lower()).cwiseMin(limits.upper());
   stamp_ns_ = stamp_ns;
   has_demand_ = true;
 }

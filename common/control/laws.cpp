@@ -72,6 +72,21 @@ Vector3 align_force(const AlignGains& g, const VesselState& s, const core::Pose2
                  g.K_d_psi * (-s.nu.z()) + g.K_p_psi * e_psi);
 }
 
+Vector3 AlignController::force(const VesselState& s, const core::Pose2D& target, double dt_s) {
+  const double ex = target.x_m - s.eta.x_m;
+  const double ey = target.y_m - s.eta.y_m;
+  const double c = std::cos(s.eta.psi_rad);
+  const double sn = std::sin(s.eta.psi_rad);
+  const Vector3 error(c * ex + sn * ey, -sn * ex + c * ey,
+                      core::ssa(target.psi_rad - s.eta.psi_rad));
+  const Vector3 limit(gains_.integral_limit_m_s, gains_.integral_limit_m_s,
+                      gains_.integral_limit_rad_s);
+  integral_ = (integral_ + dt_s * error).cwiseMax(-limit).cwiseMin(limit);
+  return align_force(gains_, s, target) + Vector3(gains_.K_i_u * integral_.x(),
+                                                  gains_.K_i_v * integral_.y(),
+                                                  gains_.K_i_psi * integral_.z());
+}
+
 double SurgeSpeedPi::force(double u_ref_m_s, double u_m_s, double dt_s) {
   const double error = u_ref_m_s - u_m_s;
   integral_m_ =

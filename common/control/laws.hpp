@@ -37,6 +37,19 @@ class ApproachController {
 ///   e_psi = ssa(psi_target - psi).
 Vector3 align_force(const AlignGains& gains, const VesselState& state, const core::Pose2D& target);
 
+/// eq. 2.7 with optional integral terms (beyond the thesis; zero gains give eq. 2.7 exactly).
+class AlignController {
+ public:
+  explicit AlignController(const AlignGains& gains) : gains_(gains) {}
+  Vector3 force(const VesselState& state, const core::Pose2D& target, double dt_s);
+  void reset() { integral_ = Vector3::Zero(); }
+  const Vector3& integral() const { return integral_; }
+
+ private:
+  AlignGains gains_;
+  Vector3 integral_ = Vector3::Zero();  // BODY x [m s], BODY y [m s], heading [rad s]
+};
+
 /// The PI surge-speed part of eq. 4.4: X = K_p,u e_u + K_i,u int e_u, e_u = u_ref - u.
 class SurgeSpeedPi {
  public:

@@ -10,6 +10,8 @@ void declare_limits(config::Schema& s, DemandLimits& l, double surge, double swa
   s.number("surge_pct", l.surge_pct, surge, pct, "%", "bound on |surge demand|");
   s.number("sway_pct", l.sway_pct, sway, pct, "%", "bound on |sway demand|");
   s.number("yaw_pct", l.yaw_pct, yaw, pct, "%", "bound on |yaw demand|");
+  s.number("surge_forward_pct", l.surge_forward_pct, -1.0, {-1.0, 100.0}, "%",
+           "bound on forward surge when it differs from surge_pct (-1: the same)");
 }
 
 const config::Range kGain{0.0, 1e7};
@@ -45,6 +47,14 @@ void declare(config::Schema& s, ControlPreset& p) {
     g.number("K_d_v", p.align.K_d_v, 1000.0, kGain, "N s/m", "sway damping on v");
     g.number("K_p_psi", p.align.K_p_psi, 5000.0, kGain, "N m/rad", "heading P gain");
     g.number("K_d_psi", p.align.K_d_psi, 30000.0, kGain, "N m s/rad", "heading D gain");
+    g.number("K_i_u", p.align.K_i_u, 0.0, kGain, "N/(m s)", "surge I gain (beyond the thesis)");
+    g.number("K_i_v", p.align.K_i_v, 0.0, kGain, "N/(m s)", "sway I gain (beyond the thesis)");
+    g.number("K_i_psi", p.align.K_i_psi, 0.0, kGain, "N m/(rad s)",
+             "heading I gain (beyond the thesis)");
+    g.number("integral_limit_m_s", p.align.integral_limit_m_s, 20.0, {0.0, 1e4}, "m s",
+             "saturation of the position-error integrals");
+    g.number("integral_limit_rad_s", p.align.integral_limit_rad_s, 0.5, {0.0, 1e3}, "rad s",
+             "saturation of the heading-error integral");
   });
   s.group("recovery", "eq. 4.4, recovery run (table 5.2d)", [&](config::Schema& g) {
     g.number("K_p_u", p.recovery.K_p_u, 2000.0, kGain, "N s/m", "surge speed P gain");
@@ -73,9 +83,27 @@ void declare(config::Schema& s, ControlPreset& p) {
           [&](config::Schema& g) { declare_limits(g, p.near_limits, 80.0, 80.0, 80.0); });
   s.group("recovery_limits", "demand bounds for the recovery run and confirmation",
           [&](config::Schema& g) { declare_limits(g, p.recovery_limits, 80.0, 80.0, 80.0); });
+  s.group("final_limits", "demand bounds for the last metres of the recovery run",
+          [&](config::Schema& g) { declare_limits(g, p.final_limits, 60.0, 30.0, 50.0); });
+  s.number("final_approach_m", p.final_approach_m, 0.0, {0.0, 100.0}, "m",
+           "tip distance to the AUV inside which final_limits apply (0: never); the defaults "
+           "keep the jets at idle (2.1.2), so their wash cannot push the AUV away");
   s.number("rv_distance_m", p.rv_distance_m, 60.0, {5.0, 500.0}, "m",
            "RV point distance in front of the AUV nose (section 5.2)");
   s.group("ilos", p.ilos, "recovery-run guidance, eq. 5.2 (kappa 0: plain LOS eq. 4.3)");
+  s.group("guidance", "recovery-run guidance point and switch", [&](config::Schema& g) {
+    g.number("pp_switch_m", p.guidance.pp_switch_m, 10.0, {0.0, 100.0}, "m",
+             "ILOS -> pure pursuit when the tip is this close to the AUV (4.2.1); 0: never");
+    g.flag("steer_tip", p.guidance.steer_tip, false,
+           "guide the Stinger tip instead of the USV origin (section 6.3, hand position)");
+    g.flag("rv_line", p.guidance.rv_line, false,
+           "approach and align anywhere on the RV line instead of at the RV point (6.3)");
+    g.flag("crab_compensation", p.guidance.crab_compensation, false,
+           "steer the course: heading reference = guidance course - measured sideslip (the "
+           "crab-angle compensation section 3.4.4 names; the side force's drift is fed forward)");
+    g.number("sideslip_time_constant_s", p.guidance.sideslip_time_constant_s, 4.0, {0.0, 60.0}, "s",
+             "low-pass on the measured sideslip");
+  });
 }
 
 ControlPreset load_preset(const std::string& presets_dir, const std::string& name) {

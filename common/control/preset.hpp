@@ -10,6 +10,7 @@
 //   table_5_1     : further development (section 5.2): ILOS, RV 60 m, u_ref -1.5, [-80, 80]
 //   table_5_2     : the final system (section 5.3), the default
 //   smc_final     : table 5.2 with the sliding-mode heading of table 4.2 in recovery
+//   improved      : table 5.2 + tip steering, crab compensation, RV line, align integrals
 #include <string>
 
 #include "config/schema.hpp"
@@ -44,6 +45,11 @@ struct AlignGains {
   double K_p_u, K_d_u;  // surge on BODY x position error [N/m], on u [N s/m]
   double K_p_v, K_d_v;  // sway on BODY y position error, on v
   double K_p_psi, K_d_psi;
+  // Beyond the thesis: integral terms against a steady side force (0 in the thesis's tables).
+  double K_i_u = 0.0, K_i_v = 0.0;  // [N/(m s)]
+  double K_i_psi = 0.0;             // [N m/(rad s)]
+  double integral_limit_m_s = 20.0;
+  double integral_limit_rad_s = 0.5;
 };
 
 /// eq. 4.4, recovery: PI surge speed, PD heading (tables 4.1, 5.1d, 5.2d).
@@ -64,6 +70,15 @@ struct SmcGains {
   double integral_limit_rad_s;
 };
 
+/// Recovery-run guidance choices that differ between presets.
+struct RecoveryGuidance {
+  double pp_switch_m = 10.0;  // ILOS -> pure pursuit when the tip is this close (4.2.1); 0: never
+  bool steer_tip = false;     // improvement: guide the Stinger tip, not the USV origin (6.3)
+  bool rv_line = false;       // improvement: align anywhere on the RV line (section 6.3)
+  bool crab_compensation = false;  // improvement: heading = course - measured sideslip (3.4.4)
+  double sideslip_time_constant_s = 4.0;  // low-pass on the sideslip (averages out waves)
+};
+
 struct ControlPreset {
   std::string name;
   TransitGains transit{};
@@ -75,8 +90,11 @@ struct ControlPreset {
   DemandLimits transit_limits;       // far from the AUV (WP 1-2: unconstrained)
   DemandLimits near_limits;          // approach, alignment, Stinger lowering
   DemandLimits recovery_limits;      // recovery run and confirmation
+  DemandLimits final_limits;         // recovery run with the tip within final_approach_m
+  double final_approach_m = 0.0;     // 0: recovery_limits to contact (the thesis)
   double rv_distance_m = 60.0;       // RV point in front of the AUV (30 m before 5.2)
   guidance::IlosParams ilos;         // kappa 0 gives plain LOS (eq. 4.3)
+  RecoveryGuidance guidance;
 };
 
 /// Declares every field; the defaults are table 5.2, the final system.

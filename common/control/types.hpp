@@ -19,7 +19,14 @@ struct DemandLimits {
   double surge_pct = 80.0;
   double sway_pct = 80.0;
   double yaw_pct = 80.0;
-  Vector3 as_vector() const { return Vector3(surge_pct, sway_pct, yaw_pct); }
+  /// Bound on forward (positive) surge when it differs: forward thrust sends the jet stream
+  /// astern, toward an AUV behind the Stinger (section 2.1.2), so near the AUV it can be held
+  /// to the idle range while reversing keeps its full bound. Negative: same as surge_pct.
+  double surge_forward_pct = -1.0;
+  Vector3 upper() const {
+    return Vector3(surge_forward_pct >= 0.0 ? surge_forward_pct : surge_pct, sway_pct, yaw_pct);
+  }
+  Vector3 lower() const { return -Vector3(surge_pct, sway_pct, yaw_pct); }
 };
 
 }  // namespace usv::control

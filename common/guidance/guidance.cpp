@@ -32,6 +32,8 @@ void declare(config::Schema& s, IlosParams& p) {
   s.number("kappa", p.kappa, 0.05, {0.0, 10.0}, "-", "ILOS integral factor kappa (eq. 5.2)");
   s.number("integral_limit_m", p.integral_limit_m, 50.0, {0.0, 1e4}, "m",
            "saturation of the ILOS integral state y_int (anti-windup)");
+  s.number("integrate_within_m", p.integrate_within_m, 0.0, {0.0, 1e4}, "m",
+           "conditional integration: y_int only moves while |y_e| is below this (0: always)");
 }
 
 double NonlinearIlos::course_now(double path_angle_rad, double cross_track_m) const {
@@ -43,7 +45,12 @@ double NonlinearIlos::course_now(double path_angle_rad, double cross_track_m) co
 double NonlinearIlos::course(double path_angle_rad, double cross_track_m, double dt_s) {
   const double delta = params_.lookahead_m;
   const double shifted = cross_track_m + params_.kappa * integral_m_;
-  const double rate = delta * cross_track_m / (delta * delta + shifted * shifted);
+  double rate = delta * cross_track_m / (delta * delta + shifted * shifted);
+  // Conditional integration: a large initial offset (an RV point to the side) is taken out by
+  // the proportional part; integrating it as well would wind y_int up into a crab angle.
+  if (params_.integrate_within_m > 0.0 && std::abs(cross_track_m) > params_.integrate_within_m) {
+    rate = 0.0;
+  }
   integral_m_ =
       std::clamp(integral_m_ + dt_s * rate, -params_.integral_limit_m, params_.integral_limit_m);
   return course_now(path_angle_rad, cross_track_m);

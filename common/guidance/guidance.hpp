@@ -28,9 +28,10 @@ PathCoordinates path_coordinates(double origin_x_m, double origin_y_m, double pa
 double los_course(double path_angle_rad, double cross_track_m, double lookahead_m);
 
 struct IlosParams {
-  double lookahead_m = 10.0;       // Delta (section 5.2: increased from 5 to 10)
-  double kappa = 0.05;             // integral gain factor, K_i = kappa K_p (eq. 5.2)
-  double integral_limit_m = 50.0;  // saturation of y_int (anti-windup on top of eq. 5.2's)
+  double lookahead_m = 10.0;        // Delta (section 5.2: increased from 5 to 10)
+  double kappa = 0.05;              // integral gain factor, K_i = kappa K_p (eq. 5.2)
+  double integral_limit_m = 50.0;   // saturation of y_int (anti-windup on top of eq. 5.2's)
+  double integrate_within_m = 0.0;  // integrate only while |y_e| is below this; 0: always
 };
 void declare(config::Schema& schema, IlosParams& params);
 

@@ -22,22 +22,22 @@ void declare(config::Schema& s, MissionParams& p) {
            "alignment heading threshold (table 2.6, WP 5)");
   s.number("align_dwell_s", p.align_dwell_s, 2.0, {0.0, 120.0}, "s",
            "the alignment thresholds must hold this long");
-  s.flag("rv_line", p.rv_line, false,
-         "align anywhere on the RV line instead of at the RV point (section 6.3)");
   s.number("rv_line_half_length_m", p.rv_line_half_length_m, 20.0, {0.0, 200.0}, "m",
            "the RV line spans the RV distance +- this");
   s.number("rv_lateral_offset_m", p.rv_lateral_offset_m, 0.0, {-50.0, 50.0}, "m",
            "RV point shifted to starboard of the AUV axis (hard conditions, figure 5.10)");
-  s.number("pp_switch_m", p.pp_switch_m, 10.0, {0.0, 100.0}, "m",
-           "recovery run: ILOS -> pure pursuit when the tip is this close to the AUV (4.2.1)");
   s.number("contact_m", p.contact_m, 0.05, {-2.0, 5.0}, "m",
            "the tip within this of the AUV nose plane counts as contact");
-  s.number("abort_sideways_m", p.abort_sideways_m, 0.6, {0.05, 20.0}, "m",
+  s.number("abort_sideways_m", p.abort_sideways_m, 1.0, {0.05, 20.0}, "m",
            "abort when the predicted sideways error at contact exceeds this (section 6.3)");
-  s.number("abort_window_far_m", p.abort_window_far_m, 15.0, {0.0, 200.0}, "m",
+  s.number("abort_window_far_m", p.abort_window_far_m, 12.0, {0.0, 200.0}, "m",
            "the abort check runs while the tip is closer to the AUV than this");
-  s.number("abort_window_near_m", p.abort_window_near_m, 3.0, {0.0, 100.0}, "m",
+  s.number("abort_window_near_m", p.abort_window_near_m, 5.0, {0.0, 100.0}, "m",
            "... and farther than this");
+  s.number("abort_rate_time_constant_s", p.abort_rate_time_constant_s, 3.0, {0.0, 60.0}, "s",
+           "low-pass on the tip's cross-track rate for the abort prediction (averages waves)");
+  s.number("abort_horizon_s", p.abort_horizon_s, 3.0, {0.0, 60.0}, "s",
+           "longest extrapolation of the slow cross-track motion for the abort prediction");
   s.number("abort_auv_heading_deg", p.abort_auv_heading_deg, 8.0, {0.1, 180.0}, "deg",
            "abort when the AUV heading changed this much during the attempt (section 6.3)");
   s.number("abort_auv_shift_m", p.abort_auv_shift_m, 3.0, {0.1, 100.0}, "m",
@@ -60,8 +60,6 @@ void declare(config::Schema& s, MissionParams& p) {
            "mission time limit, then the safe stop");
   s.number("idle_radius_m", p.idle_radius_m, 15.0, {0.0, 200.0}, "m",
            "RETURN and CONFIRM inside this distance of the AUV keep the jets at idle (2.1.2)");
-  s.flag("steer_tip", p.steer_tip, false,
-         "guide the Stinger tip instead of the USV origin in the recovery run (section 6.3)");
   s.number("heading_rate_time_constant_s", p.heading_rate_time_constant_s, 1.0, {0.0, 30.0}, "s",
            "low-pass on psi_ref_dot from differencing psi_ref (eq. 4.4)");
 }
@@ -79,7 +77,10 @@ GuidanceMission::GuidanceMission(const MissionParams& params, const control::Con
       preset_(preset),
       stinger_(stinger),
       ilos_(preset.ilos),
-      heading_rate_filter_(params.heading_rate_time_constant_s) {}
+      heading_rate_filter_(params.heading_rate_time_constant_s),
+      cross_rate_filter_(params.abort_rate_time_constant_s),
+      cross_filter_(params.abort_rate_time_constant_s),
+      sideslip_filter_(preset.guidance.sideslip_time_constant_s) {}
 
 void GuidanceMission::set_path(const std::vector<core::Pose2D>& waypoints) {
   path_ = waypoints;
@@ -104,7 +105,7 @@ core::Pose2D GuidanceMission::tip_of(const core::Pose2D& usv) const {
 
 core::Pose2D GuidanceMission::align_target(const MissionInput& in) const {
   const core::Pose2D rv = rv_pose(in.auv.nose);
-  if (!params_.rv_line) return rv;
+  if (!preset_.guidance.rv_line) return rv;
   // Section 6.3: the RV line through the (offset) RV point along the AUV axis.
   core::Pose2D offset_nose = in.auv.nose;
   offset_nose.x_m += rv.x_m - guidance::rendezvous_point(in.auv.nose, preset_.rv_distance_m).x_m;
@@ -148,6 +149,9 @@ void GuidanceMission::enter(Phase to, const MissionInput& in, const std::string&
     attempt_auv_ve_ = in.auv.velocity_east_m_s;
     attempt_start_ns_ = in.t_ns;
     ilos_.reset();
+    cross_rate_filter_.reset();
+    cross_filter_.reset();
+    sideslip_filter_.reset();
   }
   if (to == Phase::kTransit || to == Phase::kReturn) out.plan_requested = true;
   if (to == Phase::kReturn) path_.clear();
@@ -166,24 +170,39 @@ double GuidanceMission::recovery_heading(const MissionInput& in, double dt_s,
   const core::Pose2D& nose = in.auv.nose;
   const core::Pose2D tip = tip_of(in.usv.eta);
   // The point that is guided: the USV origin (thesis) or the Stinger tip (section 6.3).
-  const core::Pose2D guided = params_.steer_tip ? tip : in.usv.eta;
+  const core::Pose2D guided = preset_.guidance.steer_tip ? tip : in.usv.eta;
   // Travel direction: from the RV point toward the AUV, opposite the AUV heading.
   const double travel = core::ssa(nose.psi_rad + core::kPi);
   const guidance::PathCoordinates pc =
       guidance::path_coordinates(nose.x_m, nose.y_m, travel, guided.x_m, guided.y_m);
   double course = 0.0;
-  if (diag.tip_along_m > params_.pp_switch_m) {
+  if (diag.tip_along_m > preset_.guidance.pp_switch_m) {
     course = ilos_.course(travel, pc.cross_m, dt_s);  // eq. 5.2
   } else {
     // Pure pursuit at the nose when close (section 4.2.1): the stern points at the AUV.
     course = guidance::pure_pursuit_heading(guided.x_m, guided.y_m, nose.x_m, nose.y_m);
-    if (params_.steer_tip) {
+    if (preset_.guidance.steer_tip) {
       // Aim the tip's course at the nose: the tip moves along the USV axis when sway is small.
       course = guidance::pure_pursuit_heading(tip.x_m, tip.y_m, nose.x_m, nose.y_m);
     }
   }
   // Reversing: the heading is the course turned by pi (the stern leads).
-  return core::ssa(course + core::kPi);
+  double slip_deviation = 0.0;
+  if (preset_.guidance.crab_compensation) {
+    // Crab-angle compensation: the velocity relative to the AUV (over ground minus the AUV's
+    // drift) points off the stern by the sideslip the side force and current cause; steering
+    // the heading by course - sideslip makes the course itself follow the guidance.
+    const double c = std::cos(in.usv.eta.psi_rad), s = std::sin(in.usv.eta.psi_rad);
+    const double u = in.usv.nu.x(), v = in.usv.nu.y();
+    const double vn = c * u - s * v - in.auv.velocity_north_m_s;
+    const double ve = s * u + c * v - in.auv.velocity_east_m_s;
+    if (std::hypot(vn, ve) > 0.3) {
+      const double sideslip = core::ssa(std::atan2(ve, vn) - in.usv.eta.psi_rad);
+      slip_deviation = std::clamp(core::ssa(sideslip - core::kPi), -0.3, 0.3);
+    }
+    slip_deviation = sideslip_filter_.filter(slip_deviation, dt_s);
+  }
+  return core::ssa(course + core::kPi - slip_deviation);
 }
 
 MissionOutput GuidanceMission::step(const MissionInput& in) {
@@ -286,7 +305,12 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
       const double along_rate = ca * tip_vn + sa * tip_ve;
       const double cross_rate = -sa * tip_vn + ca * tip_ve;
       const double closing = std::max(-along_rate, 0.2);
-      diag.predicted_sideways_m = diag.tip_cross_m + cross_rate * diag.tip_along_m / closing;
+      // Waves swing the tip by tenths of a metre every few seconds; only the slow part of the
+      // motion says where the tip will be, and only over a short horizon.
+      const double slow_cross = cross_filter_.filter(diag.tip_cross_m, dt);
+      const double slow_cross_rate = cross_rate_filter_.filter(cross_rate, dt);
+      const double horizon = std::min(diag.tip_along_m / closing, params_.abort_horizon_s);
+      diag.predicted_sideways_m = slow_cross + slow_cross_rate * horizon;
       if (diag.tip_along_m <= params_.contact_m) {
         enter(Phase::kConfirm, in, "contact: the Stinger tip reached the AUV nose", out);
       } else if (auv_turn > core::deg2rad(params_.abort_auv_heading_deg)) {
@@ -352,6 +376,10 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
   ref.phase_sequence = phase_sequence_;
   ref.submerged_fraction = std::clamp(in.stinger_fraction, 0.0, 1.0);
   ref.limits = limits_for(phase_, diag.distance_to_auv_m);
+  if (phase_ == Phase::kRecoveryRun && in.auv.valid &&
+      diag.tip_along_m < preset_.final_approach_m) {
+    ref.limits = preset_.final_limits;
+  }
   switch (phase_) {
     case Phase::kTransit:
     case Phase::kReturn: {

@@ -40,11 +40,13 @@ struct MissionParams {
   bool rv_line;                  // section 6.3: align anywhere on the RV line
   double rv_line_half_length_m;  // the RV line spans rv_distance +- this
   double rv_lateral_offset_m;    // RV point shifted to starboard of the AUV axis (fig. 5.10)
-  double pp_switch_m;            // RECOVERY_RUN: ILOS -> pure pursuit when the tip is this close
   double contact_m;              // tip within this of the nose plane: contact, CONFIRM
   double abort_sideways_m;       // abort when the predicted sideways error at contact exceeds it
   double abort_window_far_m;     // ... evaluated while the tip is closer than this
   double abort_window_near_m;    // ... and farther than this
+  double abort_rate_time_constant_s;
+  double abort_horizon_s;  // longest extrapolation of the slow cross-track motion  // low-pass on
+                           // the cross-track rate (averages out waves)
   double abort_auv_heading_deg;  // abort when the AUV turned this much since the attempt began
   double abort_auv_shift_m;      // ... or moved this far off its drift since then
   double attempt_timeout_s;      // an attempt (recovery run) longer than this aborts
@@ -56,7 +58,6 @@ struct MissionParams {
   int max_attempts;              // then SAFE_STOP
   double mission_timeout_s;      // then SAFE_STOP
   double idle_radius_m;          // RETURN/CONFIRM inside this radius: demands held at idle
-  bool steer_tip;                // improvement: ILOS/PP on the Stinger tip, not the CO
   double heading_rate_time_constant_s;  // low-pass on the finite-difference psi_ref_dot
 };
 void declare(config::Schema& schema, MissionParams& params);
@@ -114,6 +115,9 @@ class GuidanceMission {
   model::StingerParams stinger_;
   guidance::NonlinearIlos ilos_;
   control::LowPassFilter heading_rate_filter_;
+  control::LowPassFilter cross_rate_filter_;
+  control::LowPassFilter cross_filter_;
+  control::LowPassFilter sideslip_filter_;  // deviation of the sideslip from pure reversing
 
   Phase phase_ = Phase::kIdle;
   int attempt_ = 0;

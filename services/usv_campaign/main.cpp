@@ -53,8 +53,8 @@ int write_output(const std::string& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenario_path, json_path, preset_name, shard_text = "0/1", merge_list,
-                                                     seed_text = "1", trace_path, overrides;
+  std::string scenario_path, json_path, preset_name,
+      shard_text = "0/1", merge_list, seed_text = "1", trace_path, overrides, preset_overrides;
   int runs = 100;
   int jobs = 1;
   bool quiet = false;
@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
               "FILE");
   args.option("--set", overrides,
               "YAML overrides of the scenario, e.g. \"{mission: {max_attempts: 5}}\"", "YAML");
+  args.option("--set-preset", preset_overrides,
+              "YAML overrides of the preset, e.g. \"{recovery: {K_d_psi: 20000}}\"", "YAML");
   args.flag("--quiet", quiet, "no progress line");
   args.epilog(
       "Examples:\n"
@@ -143,8 +145,17 @@ int main(int argc, char** argv) {
     }
     const usv::lockstep::Scenario scenario = usv::lockstep::load_scenario(scenario_path, overrides);
     if (preset_name.empty()) preset_name = scenario.params.preset;
-    const usv::control::ControlPreset preset =
+    usv::control::ControlPreset preset =
         usv::control::load_preset(scenario.presets_dir, preset_name);
+    if (!preset_overrides.empty()) {
+      usv::config::Schema schema;
+      usv::control::ControlPreset overridden;
+      declare(schema, overridden);
+      overridden = preset;
+      usv::config::load_text(preset_overrides, "--set-preset", schema);
+      preset = overridden;
+      overrides += " preset:" + preset_overrides;
+    }
     const usv::lockstep::RunSetup setup = usv::lockstep::make_setup(scenario, preset);
     usv::lockstep::CampaignSpec spec{scenario.name, preset_name, seed, runs, overrides};
     const int max_attempts = scenario.params.mission.max_attempts;

@@ -132,7 +132,7 @@ TEST(Presets, DefaultIsTable52AndFilesLoadByName) {
   EXPECT_DOUBLE_EQ(t42.smc.K_d, 8.0);
   const auto t51 = control::load_preset(kPresets, "table_5_1");
   EXPECT_DOUBLE_EQ(t51.approach.K_i_psi, 5000.0);
-  for (const char* name : {"table_2_4_2_5", "table_5_2", "smc_final"}) {
+  for (const char* name : {"table_2_4_2_5", "table_5_2", "smc_final", "improved"}) {
     EXPECT_EQ(control::load_preset(kPresets, name).name, name);
   }
   EXPECT_THROW(control::load_preset(kPresets, "no_such_preset"), config::ConfigError);
