@@ -20,11 +20,13 @@ turn:
 
 search:
   time_budget_s: 0.04
-  max_iterations: 1500
+  max_iterations: 300
   seed: 1
   goal_bias: 0.05
   waypoint_spacing_m: 2.0
   check_resolution_m: 1.0
+  rewire_factor: 0.05
+  neighbour_candidate_factor: 3
 
 replan:
   auv_moved_m: 5.0

@@ -1,1 +1,6 @@
-usv_library(usv_planner SOURCES params.cpp geometry.cpp zones.cpp DEPS usv_config usv_core)
+# OMPL's package config also lists Boost's unversioned .so links, which only Boost's -dev
+# packages provide; libompl itself records its Boost dependencies, so link libompl alone.
+list(GET OMPL_LIBRARIES 0 USV_OMPL_LIBRARY)
+usv_library(usv_planner SOURCES params.cpp geometry.cpp zones.cpp turn_radius.cpp dubins.cpp planner.cpp
+            DEPS usv_config usv_core usv_model ${USV_OMPL_LIBRARY})
+target_include_directories(usv_planner SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -54,6 +54,23 @@ bool AuvFrame::in_keep_out(const Point2D& point, double margin_m) const {
   return in_disc(local, margin_m) || in_corridor(local, margin_m);
 }
 
+double AuvFrame::clearance_m(const Point2D& point, double margin_m) const {
+  const LocalPoint local = to_local(point);
+  const double disc =
+      std::hypot(local.along_m, local.lateral_m) - (params_.keep_out_radius_m + margin_m);
+  if (params_.corridor_length_m <= 0.0 || params_.corridor_width_m <= 0.0) return disc;
+  const double lo_along = -params_.corridor_length_m - margin_m;
+  const double hi_along = margin_m;
+  const double half_width = 0.5 * params_.corridor_width_m + margin_m;
+  const double out_along = std::max({lo_along - local.along_m, 0.0, local.along_m - hi_along});
+  const double out_lateral = std::max(std::abs(local.lateral_m) - half_width, 0.0);
+  const double corridor = (out_along > 0.0 || out_lateral > 0.0)
+                              ? std::hypot(out_along, out_lateral)
+                              : -std::min({local.along_m - lo_along, hi_along - local.along_m,
+                                           half_width - std::abs(local.lateral_m)});
+  return std::min(disc, corridor);
+}
+
 bool AuvFrame::segment_clear(const Point2D& a, const Point2D& b, double margin_m) const {
   const LocalPoint la = to_local(a);
   const LocalPoint lb = to_local(b);

@@ -42,6 +42,9 @@ class AuvFrame {
 
   /// Inside the disc or the corridor, each grown by `margin_m`.
   bool in_keep_out(const Point2D& point, double margin_m = 0.0) const;
+  /// Distance from `point` to the nearest point of either region grown by `margin_m`;
+  /// zero or negative inside. A path of that length from `point` cannot reach a region.
+  double clearance_m(const Point2D& point, double margin_m = 0.0) const;
   /// Whether the straight segment a-b stays outside both regions grown by `margin_m`.
   bool segment_clear(const Point2D& a, const Point2D& b, double margin_m = 0.0) const;
   /// The point nearest to `point` that is outside both regions grown by `margin_m`

@@ -41,7 +41,7 @@ void declare(config::Schema& s, SearchParams& p) {
   s.number("time_budget_s", p.time_budget_s, 0.04, {0.001, 10.0}, "s",
            "wall-clock cap of one plan (the OMPL search stops at the earlier of this and "
            "max_iterations)");
-  s.integer("max_iterations", p.max_iterations, 1500, {1.0, 1e7}, "-",
+  s.integer("max_iterations", p.max_iterations, 300, {1.0, 1e7}, "-",
             "iteration cap of the search; when it binds before the time budget the plan is "
             "reproducible from the seed");
   s.integer("seed", p.seed, 1, {0.0, 2147483647.0}, "-", "seed of the planner's sampler");
@@ -50,7 +50,14 @@ void declare(config::Schema& s, SearchParams& p) {
   s.number("waypoint_spacing_m", p.waypoint_spacing_m, 2.0, {0.1, 50.0}, "m",
            "arc length between output waypoints along the Dubins curves");
   s.number("check_resolution_m", p.check_resolution_m, 1.0, {0.05, 20.0}, "m",
-           "spacing of the keep-out checks along a motion during the search");
+           "spacing of the keep-out checks along a motion during the search (the checks "
+           "advance by the clearance to the regions, at least this much)");
+  s.number("rewire_factor", p.rewire_factor, 0.05, {0.001, 2.0}, "-",
+           "RRT* rewiring: k = rewire_factor x 2^(d+1) e (1 + 1/d) log n neighbours (OMPL's "
+           "constant, ~58 for SE(2)); 1.1 is OMPL's default and far too slow for Dubins");
+  s.integer("neighbour_candidate_factor", p.neighbour_candidate_factor, 3, {0.0, 1000.0}, "-",
+            "nearest-neighbour effort: Dubins distances evaluated per wanted neighbour, on the "
+            "elements with the lowest lower bounds; 0 evaluates all (exact, slower)");
 }
 
 void declare(config::Schema& s, ReplanParams& p) {

@@ -32,12 +32,14 @@ struct TurnParams {
 
 /// The sampling-based planner (OMPL) and how its output is sampled.
 struct SearchParams {
-  double time_budget_s;       // wall-clock cap of one plan
-  int max_iterations;         // deterministic cap: the plan is reproducible when this binds
-  int seed;                   // random seed of the planner's sampler
-  double goal_bias;           // fraction of samples drawn at the RV pose
-  double waypoint_spacing_m;  // arc length between output waypoints
-  double check_resolution_m;  // spacing of collision checks along a motion
+  double time_budget_s;            // wall-clock cap of one plan
+  int max_iterations;              // deterministic cap: the plan is reproducible when this binds
+  int seed;                        // random seed of the planner's sampler
+  double goal_bias;                // fraction of samples drawn at the RV pose
+  double waypoint_spacing_m;       // arc length between output waypoints
+  double check_resolution_m;       // spacing of collision checks along a motion
+  double rewire_factor;            // RRT* k-nearest rewiring factor
+  int neighbour_candidate_factor;  // Dubins evaluations per wanted neighbour (0: exact)
 };
 
 /// When to plan again (see replan.hpp).

@@ -19,8 +19,14 @@ struct PlannedPath {
   std::string continued_by;
   /// Number of leading waypoints that belong to the escape leg (0 without one).
   std::size_t escape_waypoints = 0;
-  /// Wall-clock time the plan took [s] (measured by the planner; 0 for the zones alone).
+  /// Wall-clock time the plan took [s] (measured by the planner).
   double planning_time_s = 0.0;
+  /// Every waypoint after the escape leg, and every straight step between them, lies outside
+  /// the keep-out regions (checked on the output). False only when neither the search nor the
+  /// zones found a clear path (e.g. a start heading into the disc with no room to turn).
+  bool clear = true;
+  /// Search iterations used (0 when the search did not run).
+  int iterations = 0;
 };
 
 /// Sum of the straight distances between consecutive waypoints.

@@ -1,1 +1,2 @@
-usv_test(test_planner SOURCES test_zones.cpp DEPS usv_planner)
+usv_test(test_planner SOURCES test_zones.cpp test_turn_radius.cpp test_planner.cpp
+         DEPS usv_planner)

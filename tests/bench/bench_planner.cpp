@@ -1,0 +1,98 @@
+// Planner benchmarks (issue "planner"): the planning time of one plan, as percentiles over
+// the property grid of the tests (72 bearings x 3 distances x 4 headings around an AUV),
+// and the cost of one shortest Dubins curve. Target: p99 <= 50 ms.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/angles.hpp"
+#include "core/random.hpp"
+#include "model/vessel_model.hpp"
+#include "planner/dubins.hpp"
+#include "planner/geometry.hpp"
+#include "planner/params.hpp"
+#include "planner/planner.hpp"
+#include "planner/turn_radius.hpp"
+
+namespace {
+
+using usv::core::deg2rad;
+using usv::core::Pose2D;
+using namespace usv::planner;
+
+std::vector<Pose2D> grid_starts(const AuvFrame& frame) {
+  std::vector<Pose2D> starts;
+  for (int bearing = 0; bearing < 360; bearing += 5) {
+    for (double range : {100.0, 200.0, 400.0}) {
+      for (double heading : {0.0, 90.0, 180.0, 270.0}) {
+        const double b = deg2rad(bearing);
+        const Point2D p = frame.to_world({range * std::cos(b), range * std::sin(b)});
+        starts.push_back({p.x_m, p.y_m, deg2rad(heading)});
+      }
+    }
+  }
+  return starts;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  std::sort(values.begin(), values.end());
+  const std::size_t index = static_cast<std::size_t>(
+      std::min<double>(values.size() - 1, std::ceil(fraction * values.size()) - 1));
+  return values[index];
+}
+
+void report_percentiles(benchmark::State& state, const std::vector<double>& times_ms) {
+  state.counters["plans"] = static_cast<double>(times_ms.size());
+  state.counters["p50_ms"] = percentile(times_ms, 0.50);
+  state.counters["p90_ms"] = percentile(times_ms, 0.90);
+  state.counters["p99_ms"] = percentile(times_ms, 0.99);
+  state.counters["max_ms"] = *std::max_element(times_ms.begin(), times_ms.end());
+}
+
+/// One pass over the grid: every plan's own measured planning time.
+void BM_PlanningTimeOverTheGrid(benchmark::State& state) {
+  const PlannerParams params = load_planner_params("");
+  const TurnRadius radius = derive_turn_radius(
+      usv::model::HydroModel(usv::model::raised_stinger_table_2_3()), params.turn);
+  const Planner planner(params, radius.planning_radius_m);
+  const Pose2D auv{-35.0, 80.0, deg2rad(-120.0)};
+  const std::vector<Pose2D> starts = grid_starts(AuvFrame(auv, params.geometry));
+  std::vector<double> times_ms;
+  std::vector<double> searched_ms;  // plans where the AUV blocks the direct Dubins path
+  for (auto _ : state) {
+    for (const Pose2D& start : starts) {
+      const PlannedPath path = planner.plan(start, auv);
+      times_ms.push_back(1e3 * path.planning_time_s);
+      if (path.iterations > 0) searched_ms.push_back(1e3 * path.planning_time_s);
+      benchmark::DoNotOptimize(path.length_m);
+    }
+  }
+  report_percentiles(state, times_ms);
+  if (!searched_ms.empty()) {
+    state.counters["searched"] = static_cast<double>(searched_ms.size());
+    state.counters["searched_p99_ms"] = percentile(searched_ms, 0.99);
+  }
+}
+BENCHMARK(BM_PlanningTimeOverTheGrid)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ShortestDubins(benchmark::State& state) {
+  usv::core::RandomStream random(1, 2);
+  std::vector<Pose2D> poses;
+  for (int i = 0; i < 1024; ++i) {
+    poses.push_back({random.uniform(-300, 300), random.uniform(-300, 300),
+                     random.uniform(-usv::core::kPi, usv::core::kPi)});
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const DubinsCurve c = shortest_dubins(poses[i % 1024], poses[(i * 7 + 3) % 1024], 13.9);
+    benchmark::DoNotOptimize(c.lengths_m);
+    ++i;
+  }
+}
+BENCHMARK(BM_ShortestDubins);
+
+}  // namespace
+
+BENCHMARK_MAIN();
