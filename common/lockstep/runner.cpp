@@ -11,6 +11,7 @@
 #include "core/random.hpp"
 #include "mission/auv_tracker.hpp"
 #include "mission/guidance_mission.hpp"
+#include "planner/turn_radius.hpp"
 #include "planner/zones.hpp"
 #include "sim/simulator.hpp"
 
@@ -53,6 +54,13 @@ std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& u
   core::Pose2D auv = auv_nose;
   auv.x_m -= geometry.auv_nose_offset_m * std::cos(auv_nose.psi_rad);
   auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
+  if (setup.planner) {
+    try {
+      return setup.planner->plan(usv, auv).waypoints;
+    } catch (const planner::PlanError&) {
+      // An impossible request (cannot happen with a valid scenario): the zones below.
+    }
+  }
   const planner::AuvFrame frame(auv, geometry);
   const planner::ZonePlan plan = planner::plan_zone_waypoints(usv, frame, sp.planner_zones);
   std::vector<core::Pose2D> path = plan.escape;
@@ -63,10 +71,26 @@ std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& u
 }  // namespace
 
 RunSetup make_setup(const Scenario& scenario, const control::ControlPreset& preset) {
-  RunSetup setup{scenario, preset, model::load_vessel(scenario.vessel_path), {}};
+  RunSetup setup{scenario, preset, model::load_vessel(scenario.vessel_path), {}, nullptr};
   setup.controller_vessel = setup.vessel;
   setup.controller_vessel.raised.I_z *= scenario.params.controller_model.I_z_scale;
   setup.controller_vessel.submerged.I_z *= scenario.params.controller_model.I_z_scale;
+  if (scenario.params.ompl_planner) {
+    planner::PlannerParams params = config::default_params<planner::PlannerParams>();
+    params.geometry = scenario.params.planner_geometry;
+    params.geometry.rv_distance_m = preset.rv_distance_m;
+    params.zones = scenario.params.planner_zones;
+    params.turn = scenario.params.planner_turn;
+    params.search = scenario.params.planner_search;
+    // Lockstep: the simulated clock waits for the plan, and the wall-clock cap would make
+    // the run depend on the machine's load; the iteration cap alone bounds the search.
+    params.search.time_budget_s = 10.0;
+    planner::check_consistent(params, scenario.path);
+    // R_min from the model the USV's software has (the controller's view of the vessel).
+    const planner::TurnRadius radius =
+        planner::derive_turn_radius(model::HydroModel(setup.controller_vessel.raised), params.turn);
+    setup.planner = std::make_shared<const planner::Planner>(params, radius.planning_radius_m);
+  }
   return setup;
 }
 

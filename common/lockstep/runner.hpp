@@ -8,6 +8,7 @@
 // at tick k+1 (the simulator's actuator delay comes on top).
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "lockstep/scenario.hpp"
 #include "mission/phase.hpp"
 #include "model/vessel_model.hpp"
+#include "planner/planner.hpp"
 
 namespace usv::lockstep {
 
@@ -61,8 +63,9 @@ struct RunOptions {
 struct RunSetup {
   Scenario scenario;
   control::ControlPreset preset;
-  model::VesselParams vessel;             // the truth
-  model::VesselParams controller_vessel;  // the controller's view
+  model::VesselParams vessel;                       // the truth
+  model::VesselParams controller_vessel;            // the controller's view
+  std::shared_ptr<const planner::Planner> planner;  // set when the scenario asks for OMPL
 };
 RunSetup make_setup(const Scenario& scenario, const control::ControlPreset& preset);
 

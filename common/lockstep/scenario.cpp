@@ -36,6 +36,11 @@ void declare(config::Schema& s, ScenarioParams& p) {
   s.group("mission", p.mission, "mission state machine");
   s.group("planner_geometry", p.planner_geometry, "initial-phase planner geometry (figure 4.2)");
   s.group("planner_zones", p.planner_zones, "initial-phase planner zones (figure 4.2)");
+  s.flag("ompl_planner", p.ompl_planner, false,
+         "initial-phase path by the OMPL planner (Dubins curves, seeded by the zones) instead "
+         "of the zone waypoints; needs zone_waypoints");
+  s.group("planner_turn", p.planner_turn, "planner: inputs of the minimum turning radius");
+  s.group("planner_search", p.planner_search, "planner: OMPL search and output sampling");
 }
 
 Scenario load_scenario(const std::string& path, const std::string& overrides) {

@@ -44,6 +44,9 @@ struct ScenarioParams {
   mission::MissionParams mission;
   planner::GeometryParams planner_geometry;
   planner::ZoneParams planner_zones;
+  bool ompl_planner = false;  // initial-phase path by the OMPL planner, seeded by the zones
+  planner::TurnParams planner_turn;
+  planner::SearchParams planner_search;
 };
 void declare(config::Schema& schema, ScenarioParams& params);
 

@@ -3,6 +3,8 @@
 // and the cost of one shortest Dubins curve. Target: p99 <= 50 ms.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -43,12 +45,20 @@ double percentile(std::vector<double> values, double fraction) {
   return values[index];
 }
 
-void report_percentiles(benchmark::State& state, const std::vector<double>& times_ms) {
-  state.counters["plans"] = static_cast<double>(times_ms.size());
-  state.counters["p50_ms"] = percentile(times_ms, 0.50);
-  state.counters["p90_ms"] = percentile(times_ms, 0.90);
-  state.counters["p99_ms"] = percentile(times_ms, 0.99);
-  state.counters["max_ms"] = *std::max_element(times_ms.begin(), times_ms.end());
+void report_percentiles(benchmark::State& state, const std::string& prefix,
+                        const std::vector<double>& times_ms) {
+  state.counters[prefix + "p50_ms"] = percentile(times_ms, 0.50);
+  state.counters[prefix + "p90_ms"] = percentile(times_ms, 0.90);
+  state.counters[prefix + "p99_ms"] = percentile(times_ms, 0.99);
+  state.counters[prefix + "max_ms"] = *std::max_element(times_ms.begin(), times_ms.end());
+}
+
+/// CPU time of this thread [ms]: on a shared machine the wall time also counts the time
+/// other processes held the core.
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
 }
 
 /// One pass over the grid: every plan's own measured planning time.
@@ -59,21 +69,35 @@ void BM_PlanningTimeOverTheGrid(benchmark::State& state) {
   const Planner planner(params, radius.planning_radius_m);
   const Pose2D auv{-35.0, 80.0, deg2rad(-120.0)};
   const std::vector<Pose2D> starts = grid_starts(AuvFrame(auv, params.geometry));
-  std::vector<double> times_ms;
-  std::vector<double> searched_ms;  // plans where the AUV blocks the direct Dubins path
+  std::vector<double> wall_ms;
+  std::vector<double> cpu_ms;
+  int searched = 0;     // plans where the AUV blocks the direct Dubins path
+  int time_capped = 0;  // searches stopped by the wall-clock budget before the iteration cap
+  double ratio_sum = 0.0;
+  int ratio_count = 0;
   for (auto _ : state) {
     for (const Pose2D& start : starts) {
+      const double cpu_before = thread_cpu_ms();
       const PlannedPath path = planner.plan(start, auv);
-      times_ms.push_back(1e3 * path.planning_time_s);
-      if (path.iterations > 0) searched_ms.push_back(1e3 * path.planning_time_s);
-      benchmark::DoNotOptimize(path.length_m);
+      cpu_ms.push_back(thread_cpu_ms() - cpu_before);
+      wall_ms.push_back(1e3 * path.planning_time_s);
+      if (path.iterations > 0) ++searched;
+      if (path.iterations > 0 && path.iterations < params.search.max_iterations) ++time_capped;
+      state.PauseTiming();
+      const PlannedPath zones = planner.plan_zones(start, auv);
+      if (zones.clear) {
+        ratio_sum += path.length_m / zones.length_m;
+        ++ratio_count;
+      }
+      state.ResumeTiming();
     }
   }
-  report_percentiles(state, times_ms);
-  if (!searched_ms.empty()) {
-    state.counters["searched"] = static_cast<double>(searched_ms.size());
-    state.counters["searched_p99_ms"] = percentile(searched_ms, 0.99);
-  }
+  state.counters["plans"] = static_cast<double>(wall_ms.size());
+  state.counters["searched"] = searched;
+  state.counters["time_capped"] = time_capped;
+  report_percentiles(state, "wall_", wall_ms);
+  report_percentiles(state, "cpu_", cpu_ms);
+  if (ratio_count > 0) state.counters["length_vs_zones"] = ratio_sum / ratio_count;
 }
 BENCHMARK(BM_PlanningTimeOverTheGrid)->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -15,3 +15,5 @@ set_tests_properties(usv_plan.PrintsThePathAsJson PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "\"length_m\": [0-9.]+, \"planning_time_s\"")
 add_test(NAME usv_plan.FailingExitCode COMMAND usv-plan --usv 1,2 --auv 0,0,0)
 set_tests_properties(usv_plan.FailingExitCode PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+usv_test(test_lockstep_planner SOURCES test_lockstep_planner.cpp DEPS usv_lockstep usv_control)
