@@ -9,6 +9,7 @@ geometry:
   corridor_width_m: 30.0     # red corridor of figure 4.2 (its size is not given)
   corridor_length_m: 60.0
   clearance_margin_m: 2.0
+  rv_heading: auv           # goal = the RV pose (AUV heading); "arrival": point at the RV point
 
 zones:
   side_lane_offset_m: 40.0   # WP 1 / WP 2 lateral offset from the AUV's centre line

@@ -56,7 +56,7 @@ std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& u
   auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
   if (setup.planner) {
     try {
-      return setup.planner->plan(usv, auv).waypoints;
+      return setup.planner->plan(usv, auv).key_waypoints;
     } catch (const planner::PlanError&) {
       // An impossible request (cannot happen with a valid scenario): the zones below.
     }

@@ -18,6 +18,10 @@ void declare(config::Schema& s, GeometryParams& p) {
            "length of the red corridor behind the AUV pose");
   s.number("clearance_margin_m", p.clearance_margin_m, 2.0, {0.0, 50.0}, "m",
            "extra distance the planner keeps from the disc and the corridor");
+  s.text("rv_heading", p.rv_heading, "auv", {"auv", "arrival"},
+         "goal heading at the RV point: 'auv' = the AUV's (the RV pose, arrive aligned); "
+         "'arrival' = the direction of the zone path's last leg (arrive pointing at the RV "
+         "point and align there on the spot, as with the zones)");
 }
 
 void declare(config::Schema& s, ZoneParams& p) {

@@ -16,6 +16,8 @@ struct GeometryParams {
   double corridor_width_m;    // full width of the red corridor behind the AUV (figure 4.2)
   double corridor_length_m;   // its length behind the AUV pose
   double clearance_margin_m;  // extra distance kept from both regions when planning
+  std::string rv_heading;     // "auv": the goal is the RV pose; "arrival": the RV point,
+                              // reached along the zone path's last leg (then aligned in place)
 };
 
 /// Figure 4.2 waypoints: the side lane along which the USV passes the AUV.

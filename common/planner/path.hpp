@@ -11,6 +11,10 @@ struct PlannedPath {
   /// From the USV's pose to the RV pose. Each waypoint's heading is the path's direction of
   /// travel there (the last one is the RV pose, heading equal to the AUV's).
   std::vector<core::Pose2D> waypoints;
+  /// The same path as corners for pure-pursuit guidance (whose throttle grows with the
+  /// distance to the waypoint, eq. 2.4): the escape point, the end of each straight stretch,
+  /// a pose every 45 deg of each turn; the last one is the RV pose. The start is not in it.
+  std::vector<core::Pose2D> key_waypoints;
   double length_m = 0.0;
   /// "zones": figure 4.2 waypoints; "ompl": the OMPL search; "escape": the start was inside a
   /// keep-out region and the path first leaves it by the shortest safe way.

@@ -39,6 +39,8 @@ constexpr std::uint64_t kSamplerStream = 0x504c414e;  // "PLAN"
 constexpr std::uint64_t kRrtStream = 0x52525453;      // "RRTS"
 // Length of the pieces a found path is cut into before shortcutting [m].
 constexpr double kShortcutPiece_m = 10.0;
+// Turning between two key waypoints of a turn [deg].
+constexpr double kKeyArcStep_deg = 45.0;
 
 std::uint32_t local_seed(int seed, std::uint64_t stream) {
   return static_cast<std::uint32_t>(core::mix_seed(static_cast<std::uint64_t>(seed), stream));
@@ -343,12 +345,67 @@ std::vector<core::Pose2D> sample_along(const UsvDubinsSpace& space, const og::Pa
   return out;
 }
 
+/// The path's corners for pure-pursuit guidance: where a straight stretch ends, where a turn
+/// changes side, and every `arc_step_rad` of turning. Consecutive pieces of the same kind
+/// (a straight cut into pieces by the shortcutting, say) merge, so along a straight the next
+/// key waypoint is its far end.
+std::vector<core::Pose2D> key_poses(const UsvDubinsSpace& space, const og::PathGeometric& path,
+                                    double radius_m, double arc_step_rad) {
+  std::vector<core::Pose2D> keys;
+  bool open = false;
+  DubinsSegment open_kind = DubinsSegment::kStraight;
+  double open_turn_rad = 0.0;
+  core::Pose2D open_end{};
+  const auto close = [&] {
+    if (open) keys.push_back(open_end);
+    open = false;
+  };
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const core::Pose2D from = get_pose(path.getState(i - 1));
+    const DubinsCurve c = space.curve(path.getState(i - 1), path.getState(i));
+    double arc = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double piece = c.lengths_m[k];
+      if (piece <= 1e-9) continue;
+      if (open && c.segments[k] != open_kind) close();
+      if (!open) {
+        open = true;
+        open_kind = c.segments[k];
+        open_turn_rad = 0.0;
+      }
+      if (open_kind == DubinsSegment::kStraight) {
+        arc += piece;
+        open_end = dubins_pose_at(from, c, arc);
+        continue;
+      }
+      // A turn: a key pose every arc_step_rad of it.
+      double left = piece;
+      while (left > 1e-9) {
+        const double step = std::min(left, (arc_step_rad - open_turn_rad) * radius_m);
+        arc += step;
+        left -= step;
+        open_turn_rad += step / radius_m;
+        open_end = dubins_pose_at(from, c, arc);
+        if (open_turn_rad >= arc_step_rad - 1e-9) {
+          keys.push_back(open_end);
+          open_turn_rad = 0.0;
+          open = left > 1e-9;
+        }
+      }
+    }
+  }
+  close();
+  return keys;
+}
+
 /// Heading at an intermediate zone waypoint: the bisector of the legs in and out, so the
 /// Dubins curves turn through it smoothly.
-std::vector<core::Pose2D> zone_chain(const core::Pose2D& start, const ZonePlan& plan) {
+std::vector<core::Pose2D> zone_chain(const core::Pose2D& start, const ZonePlan& plan,
+                                     const core::Pose2D& goal) {
   std::vector<core::Pose2D> chain;
   chain.push_back(start);
   for (const core::Pose2D& p : plan.waypoints) chain.push_back(p);
+  chain.back() = goal;
   for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
     const double in = std::atan2(chain[i].y_m - chain[i - 1].y_m, chain[i].x_m - chain[i - 1].x_m);
     const double out = std::atan2(chain[i + 1].y_m - chain[i].y_m, chain[i + 1].x_m - chain[i].x_m);
@@ -400,7 +457,7 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
   if (!finite(auv)) throw PlanError("planner: AUV pose is not finite: " + describe(auv));
   const AuvFrame frame(auv, params_.geometry);
   const double margin = params_.geometry.clearance_margin_m;
-  const core::Pose2D rv = frame.rv_pose();
+  core::Pose2D rv = frame.rv_pose();
   if (frame.in_keep_out(position(rv), margin)) {
     throw PlanError("planner: the RV pose " + describe(rv) +
                     " lies inside the keep-out regions around the AUV (rv_distance_m " +
@@ -427,6 +484,15 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
     result.escape_waypoints = result.waypoints.size();  // the escape point itself follows
   }
 
+  if (params_.geometry.rv_heading == "arrival") {
+    // Arrive along the zone path's last leg (from the start, or from WP 2).
+    const core::Pose2D& from =
+        zones.waypoints.size() >= 2 ? zones.waypoints[zones.waypoints.size() - 2] : start;
+    if (distance(position(from), position(rv)) > 1e-6) {
+      rv.psi_rad = std::atan2(rv.y_m - from.y_m, rv.x_m - from.x_m);
+    }
+  }
+
   // 2. The Dubins space around the AUV, the start and the RV pose.
   auto space = std::make_shared<UsvDubinsSpace>(turn_radius_m_);
   const GeometryParams& g = params_.geometry;
@@ -438,7 +504,7 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
   bounds.setLow(1, std::min({start.y_m, rv.y_m, auv.y_m}) - pad);
   bounds.setHigh(1, std::max({start.y_m, rv.y_m, auv.y_m}) + pad);
   space->setBounds(bounds);
-  std::vector<core::Pose2D> seed_samples = zone_chain(start, zones);
+  std::vector<core::Pose2D> seed_samples = zone_chain(start, zones, rv);
   seed_samples.erase(seed_samples.begin());  // the start is the tree's root already
   auto focus = std::make_shared<SamplingFocus>();
   focus->start = position(start);
@@ -470,7 +536,7 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
 
   // The zones' path as Dubins curves: the incumbent, and the fallback.
   og::PathGeometric zone_path(si);
-  for (const core::Pose2D& pose : zone_chain(start, zones)) {
+  for (const core::Pose2D& pose : zone_chain(start, zones, rv)) {
     ob::State* state = si->allocState();
     set_pose(state, pose);
     zone_path.append(state);
@@ -531,6 +597,13 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
   std::vector<core::Pose2D> sampled = sample_along(*space, best, params_.search.waypoint_spacing_m);
   if (!sampled.empty()) sampled.back() = rv;  // exactly the RV pose
   result.waypoints.insert(result.waypoints.end(), sampled.begin(), sampled.end());
+  if (!zones.escape.empty()) result.key_waypoints.push_back(start);
+  for (const core::Pose2D& key :
+       key_poses(*space, best, turn_radius_m_, core::deg2rad(kKeyArcStep_deg))) {
+    result.key_waypoints.push_back(key);
+  }
+  if (result.key_waypoints.empty()) result.key_waypoints.push_back(rv);
+  result.key_waypoints.back() = rv;
   result.length_m += best_length;
   result.source = zones.escape.empty() ? best_source : "escape";
   result.continued_by = zones.escape.empty() ? "" : best_source;

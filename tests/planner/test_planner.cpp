@@ -8,6 +8,7 @@
 #include "planner/geometry.hpp"
 #include "planner/params.hpp"
 #include "planner/planner.hpp"
+#include "planner/replan.hpp"
 #include "planner/turn_radius.hpp"
 #include "planner_test_support.hpp"
 
@@ -167,6 +168,47 @@ TEST(Planner, RvInsideTheKeepOutIsAClearError) {
   } catch (const PlanError& error) {
     EXPECT_NE(std::string(error.what()).find("inside the keep-out"), std::string::npos);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Planner, ArrivalHeadingModeEndsAtTheRvPointAlongTheLastZoneLeg) {
+  PlannerSetup s;
+  s.params.geometry.rv_heading = "arrival";
+  const Planner planner(s.params, s.radius.planning_radius_m);
+  const AuvFrame frame(kAuv, s.params.geometry);
+  // In front of the AUV (green): the last leg is the straight line from the start.
+  const Pose2D usv = start_at(frame, 10.0, 300.0, 0.0);
+  const PlannedPath path = planner.plan(usv, kAuv);
+  const Pose2D rv = frame.rv_pose();
+  const Pose2D& end = path.waypoints.back();
+  EXPECT_NEAR(end.x_m, rv.x_m, 1e-9);
+  EXPECT_NEAR(end.y_m, rv.y_m, 1e-9);
+  EXPECT_NEAR(usv::core::ssa(end.psi_rad - std::atan2(rv.y_m - usv.y_m, rv.x_m - usv.x_m)), 0.0,
+              1e-9);
+  EXPECT_TRUE(path.clear);
+  EXPECT_EQ(keep_out_violation(frame, path.waypoints, 0), "");
+  // Behind the AUV: still clear, and it still ends at the RV point.
+  const PlannedPath behind = planner.plan(start_at(frame, 180.0, 200.0, 90.0), kAuv);
+  EXPECT_TRUE(behind.clear);
+  EXPECT_EQ(keep_out_violation(frame, behind.waypoints, 0), "");
+  EXPECT_NEAR(behind.waypoints.back().x_m, rv.x_m, 1e-9);
+}
+
+TEST(Planner, KeyWaypointsAreTheCornersOfTheSamePath) {
+  const PlannerSetup& s = setup();
+  const AuvFrame frame(kAuv, s.params.geometry);
+  const PlannedPath path = s.planner.plan(start_at(frame, 180.0, 200.0, 90.0), kAuv);
+  ASSERT_GE(path.key_waypoints.size(), 2u);
+  EXPECT_LT(path.key_waypoints.size(), path.waypoints.size() / 4);
+  // Every key waypoint lies on the dense path, and the last is the RV pose.
+  for (const Pose2D& key : path.key_waypoints) {
+    EXPECT_LT(distance_to_path_m(key, path.waypoints), 0.5);
+  }
+  EXPECT_NEAR(path.key_waypoints.back().x_m, frame.rv_pose().x_m, 1e-9);
+  EXPECT_NEAR(path.key_waypoints.back().psi_rad, frame.rv_pose().psi_rad, 1e-9);
 }
 
 }  // namespace
