@@ -5,20 +5,25 @@
 // in transit: Dubins curves (forward only) with the planning radius derived from the model
 // (turn_radius.hpp), outside the keep-out disc and the red corridor behind the AUV.
 //
-//  1. A start inside a keep-out region first leaves it by the shortest safe way (a straight
-//     leg to the nearest point outside; the USV is slow there and turns on the spot), the
-//     "escape" leg.
-//  2. Figure 4.2's zone waypoints, joined by Dubins curves, are the seed: they are the first
-//     samples of the search, and the incumbent the search must beat.
-//  3. OMPL's RRT* (asymptotically optimal) searches the Dubins space under a budget: an
-//     iteration cap (deterministic for a seed) and a wall-clock cap. It stops at once when it
-//     reaches the obstacle-free Dubins distance, a lower bound (then the path is optimal).
-//  4. The result is shortcut (cost-aware: a shortcut is taken only when it is valid and
-//     shorter) and sampled along the Dubins curves every waypoint_spacing_m, so LOS guidance
-//     can follow it. If the search finds nothing in budget, the zone path is the fallback.
+//  1. A start inside a keep-out region (grown by the clearance margin) first leaves it by
+//     the shortest safe way: a straight leg to the nearest point outside (the USV is slow
+//     there and turns on the spot), the "escape" leg.
+//  2. Figure 4.2's zone waypoints, joined by Dubins curves, are the seed: they are the
+//     search's first samples (so its tree holds the zone path at once), and their length is
+//     the incumbent that bounds the informed sampling.
+//  3. OMPL's RRT* searches SE(2) with our Dubins distance and interpolation (dubins.hpp;
+//     OMPL 1.5.2's DubinsStateSpace asserts on ordinary inputs) and exact, seeded nearest
+//     neighbours (bounded_nearest_neighbors.hpp), under a budget: an iteration cap
+//     (deterministic for a seed) and a wall-clock cap. It stops at once when it reaches the
+//     obstacle-free Dubins distance, a lower bound (the path is then optimal).
+//  4. The result is shortcut (cost-aware: only valid, shorter shortcuts) and sampled along
+//     the Dubins curves every waypoint_spacing_m for LOS guidance, with its corners as
+//     key_waypoints for pure pursuit. If the search finds nothing valid and shorter, the zone
+//     path is the result (the fallback).
 //
 // plan() is const and builds its OMPL objects per call, so one Planner may serve several
-// threads; it reads the wall clock only for its budget and the reported planning time.
+// threads (AsyncPlanner runs it off the control loop). It reads the wall clock only for its
+// budget and the reported planning time; everything else is a function of its inputs.
 #include <stdexcept>
 #include <string>
 
