@@ -439,15 +439,56 @@ Planner::Planner(const PlannerParams& params, double turn_radius_m)
 }
 
 PlannedPath Planner::plan(const core::Pose2D& usv, const core::Pose2D& auv) const {
-  return plan_impl(usv, auv, params_.search.seed, true);
+  return plan(usv, auv, params_.search.seed);
 }
 
 PlannedPath Planner::plan(const core::Pose2D& usv, const core::Pose2D& auv, int seed) const {
-  return plan_impl(usv, auv, seed, true);
+  return plan_with_room(usv, auv, seed, true);
 }
 
 PlannedPath Planner::plan_zones(const core::Pose2D& usv, const core::Pose2D& auv) const {
-  return plan_impl(usv, auv, params_.search.seed, false);
+  return plan_with_room(usv, auv, params_.search.seed, false);
+}
+
+PlannedPath Planner::plan_with_room(const core::Pose2D& usv, const core::Pose2D& auv, int seed,
+                                    bool search) const {
+  const auto started = std::chrono::steady_clock::now();
+  PlannedPath first = plan_impl(usv, auv, seed, search);
+  if (first.clear) return first;
+  // No clear path: the USV is outside the regions but too close to them to turn away at
+  // transit speed (e.g. heading at the disc from just outside it). Leave by the shortest
+  // way to where a full Dubins turn fits (the regions grown by two turn radii), then plan.
+  const AuvFrame frame(auv, params_.geometry);
+  const double room_m = params_.geometry.clearance_margin_m + 2.0 * turn_radius_m_;
+  const Point2D here = position(usv);
+  const Point2D out = frame.nearest_outside(here, room_m);
+  const double leg_m = distance(here, out);
+  if (leg_m < 1e-6) return first;
+  const core::Pose2D escape{out.x_m, out.y_m, std::atan2(out.y_m - here.y_m, out.x_m - here.x_m)};
+  PlannedPath rest = plan_impl(escape, auv, seed, search);
+  if (!rest.clear) return first;
+  PlannedPath result;
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(leg_m / params_.search.waypoint_spacing_m)));
+  result.waypoints.push_back(usv);
+  for (int k = 1; k < steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    result.waypoints.push_back(
+        {usv.x_m + t * (out.x_m - usv.x_m), usv.y_m + t * (out.y_m - usv.y_m), escape.psi_rad});
+  }
+  result.escape_waypoints = result.waypoints.size();
+  result.waypoints.insert(result.waypoints.end(), rest.waypoints.begin(), rest.waypoints.end());
+  result.key_waypoints.push_back(escape);
+  result.key_waypoints.insert(result.key_waypoints.end(), rest.key_waypoints.begin(),
+                              rest.key_waypoints.end());
+  result.length_m = leg_m + rest.length_m;
+  result.source = "escape";
+  result.continued_by = rest.source == "escape" ? rest.continued_by : rest.source;
+  result.clear = true;
+  result.iterations = first.iterations + rest.iterations;
+  result.planning_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
 }
 
 PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv, int seed,

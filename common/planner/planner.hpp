@@ -7,7 +7,9 @@
 //
 //  1. A start inside a keep-out region (grown by the clearance margin) first leaves it by
 //     the shortest safe way: a straight leg to the nearest point outside (the USV is slow
-//     there and turns on the spot), the "escape" leg.
+//     there and turns on the spot), the "escape" leg. So does a start just outside from
+//     which no clear path exists (heading at the disc with no room to turn): its escape leg
+//     goes to where a full turn fits (the regions grown by two turn radii).
 //  2. Figure 4.2's zone waypoints, joined by Dubins curves, are the seed: they are the
 //     search's first samples (so its tree holds the zone path at once), and their length is
 //     the incumbent that bounds the informed sampling.
@@ -56,6 +58,9 @@ class Planner {
   PlannedPath plan_zones(const core::Pose2D& usv, const core::Pose2D& auv) const;
 
  private:
+  /// plan_impl, and when that finds no clear path, an escape to where a full turn fits first.
+  PlannedPath plan_with_room(const core::Pose2D& usv, const core::Pose2D& auv, int seed,
+                             bool search) const;
   PlannedPath plan_impl(const core::Pose2D& usv, const core::Pose2D& auv, int seed,
                         bool search) const;
 

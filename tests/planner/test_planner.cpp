@@ -212,3 +212,48 @@ TEST(Planner, KeyWaypointsAreTheCornersOfTheSamePath) {
 }
 
 }  // namespace
+
+namespace {
+
+// Close to the AUV (after a failed attempt, or a drift): every start, whatever its heading,
+// gets a clear path, if need be after an escape leg to where the USV can turn.
+TEST(Planner, EveryStartCloseToTheAuvGetsAClearPathToTheRvPose) {
+  const PlannerSetup& s = setup();
+  const AuvFrame frame(kAuv, s.params.geometry);
+  for (int bearing = 0; bearing < 360; bearing += 15) {
+    for (double range : {10.0, 28.0, 35.0, 50.0}) {
+      for (double heading : {0.0, 90.0, 180.0, 270.0}) {
+        const Pose2D usv = start_at(frame, bearing, range, heading);
+        const PlannedPath path = s.planner.plan(usv, kAuv);
+        const std::string where = "bearing " + std::to_string(bearing) + " range " +
+                                  std::to_string(range) + " heading " + std::to_string(heading);
+        EXPECT_TRUE(path.clear) << where;
+        EXPECT_EQ(keep_out_violation(frame, path.waypoints, path.escape_waypoints), "") << where;
+        expect_reaches_rv(frame, path, where);
+        EXPECT_LE(max_curvature(path.waypoints, path.escape_waypoints),
+                  (1.0 + 1e-6) / s.radius.min_radius_m)
+            << where;
+      }
+    }
+  }
+}
+
+TEST(Planner, StartHeadingIntoTheDiscFromJustOutsideEscapesToWhereItCanTurn) {
+  const PlannerSetup& s = setup();
+  const AuvFrame frame(kAuv, s.params.geometry);
+  const Point2D p = frame.to_world({0.0, 28.0});  // just outside the grown disc, abeam
+  const Pose2D usv{p.x_m, p.y_m, kAuv.psi_rad - usv::core::kPi / 2.0};  // heading at the AUV
+  const PlannedPath path = s.planner.plan(usv, kAuv);
+  EXPECT_EQ(path.source, "escape");
+  EXPECT_TRUE(path.clear);
+  ASSERT_GT(path.escape_waypoints, 0u);
+  const LocalPoint out = frame.to_local(position(path.waypoints[path.escape_waypoints]));
+  // Straight out, sideways, to two turn radii beyond the grown disc.
+  EXPECT_NEAR(std::hypot(out.along_m, out.lateral_m),
+              s.params.geometry.keep_out_radius_m + s.params.geometry.clearance_margin_m +
+                  2.0 * s.radius.planning_radius_m,
+              1e-3);
+  EXPECT_NEAR(out.along_m, 0.0, 1e-6);
+}
+
+}  // namespace
