@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
 #include "core/angles.hpp"
 #include "planner/geometry.hpp"
@@ -178,3 +180,24 @@ TEST(PlannerParams, ShippedConfigLoadsAndMatchesTheDeclaredDefaults) {
   EXPECT_DOUBLE_EQ(file.geometry.keep_out_radius_m, declared.geometry.keep_out_radius_m);
   EXPECT_EQ(file.search.max_iterations, declared.search.max_iterations);
 }
+
+namespace {
+
+TEST(PlannerParams, OutOfRangeValueStopsWithFileKeyAndValue) {
+  const std::string path = ::testing::TempDir() + "planner_bad.yaml";
+  {
+    std::ofstream file(path);
+    file << "geometry:\n  keep_out_radius_m: -5\n";
+  }
+  try {
+    load_planner_params(path);
+    FAIL() << "expected a ConfigError";
+  } catch (const usv::config::ConfigError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("planner_bad.yaml"), std::string::npos) << message;
+    EXPECT_NE(message.find("keep_out_radius_m"), std::string::npos) << message;
+    EXPECT_NE(message.find("-5"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
