@@ -16,6 +16,8 @@ struct GeometryParams {
   double corridor_width_m;    // full width of the red corridor behind the AUV (figure 4.2)
   double corridor_length_m;   // its length behind the AUV pose
   double clearance_margin_m;  // extra distance kept from both regions when planning
+  std::string rv_heading;     // "auv": the goal is the RV pose; "arrival": the RV point,
+                              // reached along the zone path's last leg (then aligned in place)
 };
 
 /// Figure 4.2 waypoints: the side lane along which the USV passes the AUV.
@@ -32,12 +34,14 @@ struct TurnParams {
 
 /// The sampling-based planner (OMPL) and how its output is sampled.
 struct SearchParams {
-  double time_budget_s;       // wall-clock cap of one plan
-  int max_iterations;         // deterministic cap: the plan is reproducible when this binds
-  int seed;                   // random seed of the planner's sampler
-  double goal_bias;           // fraction of samples drawn at the RV pose
-  double waypoint_spacing_m;  // arc length between output waypoints
-  double check_resolution_m;  // spacing of collision checks along a motion
+  double time_budget_s;            // wall-clock cap of one plan
+  int max_iterations;              // deterministic cap: the plan is reproducible when this binds
+  int seed;                        // random seed of the planner's sampler
+  double goal_bias;                // fraction of samples drawn at the RV pose
+  double waypoint_spacing_m;       // arc length between output waypoints
+  double check_resolution_m;       // spacing of collision checks along a motion
+  double rewire_factor;            // RRT* k-nearest rewiring factor
+  int neighbour_candidate_factor;  // Dubins evaluations per wanted neighbour (0: exact)
 };
 
 /// When to plan again (see replan.hpp).
