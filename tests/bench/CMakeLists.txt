@@ -5,3 +5,10 @@ add_custom_target(bench)
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE usv_planner usv_model benchmark::benchmark usv_warnings)
 add_dependencies(bench bench_planner)
+
+# Simulator steps per second (io and physics): bench_simulator.
+add_executable(bench_simulator bench_simulator.cpp)
+target_link_libraries(bench_simulator PRIVATE usv_sim benchmark::benchmark usv_warnings)
+target_compile_definitions(bench_simulator PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_custom_target(run_bench_simulator COMMAND bench_simulator DEPENDS bench_simulator VERBATIM)
+add_dependencies(bench run_bench_simulator)
