@@ -82,6 +82,7 @@ ControllerOutput Controller::step(const Reference& ref, const VesselState& measu
                                   ref.heading_ref_rad, ref.heading_ref_rate_rad_s, s.eta.psi_rad,
                                   s.nu.z());
       out.force_ref = Vector3(surge, 0.0, yaw);
+      if (preset_.recovery.cancel_sway) mode = AllocationMode::kFull;
       break;
     }
   }

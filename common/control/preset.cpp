@@ -63,6 +63,8 @@ void declare(config::Schema& s, ControlPreset& p) {
     g.number("K_d_psi", p.recovery.K_d_psi, 30000.0, kGain, "N m s/rad", "heading D gain");
     g.number("u_ref_m_s", p.recovery.u_ref_m_s, -1.5, {-3.0, 0.0}, "m/s",
              "surge speed reference while reversing (section 5.2)");
+    g.flag("cancel_sway", p.recovery.cancel_sway, false,
+           "allocate the recovery run in 3 DOF with zero sway force (cancels k4 n_d)");
     g.number("integral_limit_u_m", p.recovery.integral_limit_u_m, 10.0, {0.0, 1e4}, "m",
              "saturation of the speed-error integral");
   });

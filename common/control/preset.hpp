@@ -60,6 +60,9 @@ struct RecoveryGains {
   double K_d_psi;
   double u_ref_m_s;           // surge speed reference (-1 m/s in 4.4, -1.5 in 5.2)
   double integral_limit_u_m;  // saturation of the speed-error integral [m]
+  // Improvement: allocate in 3 DOF with Y = 0, so that sway demands cancel the sway force the
+  // yaw demand makes (k4 n_d of eq. 2.2: up to 340 N at 80 %, as much as the waves).
+  bool cancel_sway = false;
 };
 
 /// eq. 4.5-4.9 with tanh, the sliding-mode heading controller of control system 2 (table 4.2).

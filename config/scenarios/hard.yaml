@@ -7,7 +7,7 @@ sim:
   actuator_delay: {enabled: true, delay_s: 0.4}
   actuator_transient: {enabled: true}
   measurement_noise: {enabled: true}
-  waves: {enabled: true, gain: [100, 100, 100]}  # as normal.yaml
+  waves: {enabled: true}
   world_force: {enabled: true, force_N: 200, gusts: true}
   current: {enabled: true, speed_ms: 0.3}
   auv: {drift_with_current: true, jet_wash: true, turn_when_struck: true}
