@@ -66,3 +66,26 @@ TEST(Allocation, ZeroForceGivesZeroDemand) {
   const auto r = control::allocate(model, Vector3::Zero(), kBounds, AllocationMode::kFull);
   EXPECT_LT(r.demand_pct.cwiseAbs().maxCoeff(), 1e-9);
 }
+
+TEST(Allocation, ForwardSurgeCanBeBoundTighterThanReverse) {
+  const model::HydroModel model(model::submerged_stinger_table_2_2());
+  control::DemandLimits limits{80.0, 80.0, 80.0, 60.0};
+  const auto forward =
+      control::allocate(model, Vector3(1e5, 0, 0), limits, AllocationMode::kSurgeYaw);
+  EXPECT_DOUBLE_EQ(forward.demand_pct.x(), 60.0);
+  const auto reverse =
+      control::allocate(model, Vector3(-1e5, 0, 0), limits, AllocationMode::kSurgeYaw);
+  EXPECT_DOUBLE_EQ(reverse.demand_pct.x(), -80.0);
+}
+
+TEST(Allocation, FullModeCancelsTheSwayForceOfAYawDemand) {
+  // Submerged: k4 n_d makes a sway force; with Y_ref = 0 the sway demand takes it out.
+  const model::HydroModel model(model::submerged_stinger_table_2_2());
+  const Vector3 ref(-300.0, 0.0, 60.0);
+  const auto surge_yaw = control::allocate(model, ref, kBounds, AllocationMode::kSurgeYaw);
+  const auto full = control::allocate(model, ref, kBounds, AllocationMode::kFull);
+  EXPECT_GT(std::abs(surge_yaw.force.y()), 20.0);
+  EXPECT_LT(std::abs(full.force.y()), 1.0);
+  EXPECT_NEAR(full.force.z(), 60.0, 0.6);
+  EXPECT_NE(full.demand_pct.y(), 0.0);
+}

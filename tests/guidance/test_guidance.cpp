@@ -80,3 +80,13 @@ TEST(RvLine, ClosestPointLiesOnTheAxisWithinTheSegment) {
   const core::Pose2D near = line.closest_point(-20.0, 3.0);
   EXPECT_NEAR(near.x_m, 40.0, 1e-12);
 }
+
+TEST(NonlinearIlos, ConditionalIntegrationHoldsFarFromThePath) {
+  guidance::IlosParams p;
+  p.integrate_within_m = 1.0;
+  guidance::NonlinearIlos ilos(p);
+  for (int i = 0; i < 100; ++i) ilos.course(0.0, 3.0, 0.1);
+  EXPECT_DOUBLE_EQ(ilos.integral_m(), 0.0);
+  ilos.course(0.0, 0.5, 0.1);
+  EXPECT_GT(ilos.integral_m(), 0.0);
+}

@@ -227,3 +227,38 @@ TEST(AuvTracker, EstimatesDriftAndInvalidatesAfterTimeout) {
   EXPECT_NEAR(e.nose.x_m, 0.45, 1e-12);
   EXPECT_FALSE(tracker.estimate(core::from_seconds(5.0)).valid);
 }
+
+TEST(CrabCompensation, HeadingReferenceSubtractsTheMeasuredSideslip) {
+  // Reversing south along the line (AUV heading north) while sliding east at 0.1 m/s: the
+  // course points east of south. To make the course itself south, the heading turns east by
+  // the sideslip: the stern then points west of south and the backward motion cancels the slide.
+  auto params = config::default_params<mission::MissionParams>();
+  auto preset = config::default_params<control::ControlPreset>();
+  preset.guidance = control::RecoveryGuidance{0.0, true, false, true, 0.0};
+  const auto stinger = config::default_params<model::StingerParams>();
+  auto run = [&](bool crab) {
+    preset.guidance.crab_compensation = crab;
+    mission::GuidanceMission m(params, preset, stinger);
+    mission::MissionInput in;
+    in.auv.valid = true;
+    in.auv.last_fix_nose = in.auv.nose;
+    in.usv.eta = core::Pose2D{80.0, 0.0, 0.0};
+    m.step(in);  // TRANSIT
+    auto step = [&](double x, double y, double u, double v) {
+      in.t_ns += core::kControlPeriodNs;
+      in.usv.eta = core::Pose2D{x, y, 0.0};
+      in.usv.nu = model::Vector3(u, v, 0.0);
+      return m.step(in);
+    };
+    step(63.0, 0.0, 0, 0);
+    for (int i = 0; i < 30; ++i) step(60.2, 0.0, 0, 0);
+    in.stinger_fraction = 1.0;
+    step(60.2, 0.0, 0, 0);
+    EXPECT_EQ(m.phase(), Phase::kRecoveryRun);
+    return step(40.0, 0.0, -1.0, 0.1).reference.heading_ref_rad;
+  };
+  const double plain = run(false);
+  const double crab = run(true);
+  EXPECT_NEAR(plain, 0.0, 1e-9);                  // on the line: straight reverse
+  EXPECT_NEAR(crab, std::atan2(0.1, 1.0), 1e-3);  // the sideslip is taken out
+}
