@@ -18,3 +18,5 @@ endfunction()
 usv_benchmark(bench_simulator SOURCES bench_simulator.cpp DEPS usv_sim)
 # DDS layer: validation, (de)serialisation and the cross-process loopback round trip.
 usv_benchmark(bench_dds SOURCES bench_dds.cpp DEPS usv_dds)
+# Planning time percentiles of the initial-phase planner.
+usv_benchmark(bench_planner SOURCES bench_planner.cpp DEPS usv_planner usv_model)
