@@ -13,7 +13,9 @@ struct PlannedPath {
   std::vector<core::Pose2D> waypoints;
   /// The same path as corners for pure-pursuit guidance (whose throttle grows with the
   /// distance to the waypoint, eq. 2.4): the escape point, the end of each straight stretch,
-  /// a pose every 45 deg of each turn; the last one is the RV pose. The start is not in it.
+  /// a pose every 45 deg of each turn, and every waypoint within 30 m of the keep-out
+  /// regions (so that corner-cutting cannot take the USV towards the AUV); the last one is
+  /// the RV pose. The start is not in it.
   std::vector<core::Pose2D> key_waypoints;
   double length_m = 0.0;
   /// "zones": figure 4.2 waypoints; "ompl": the OMPL search; "escape": the start was inside a

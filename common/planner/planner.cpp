@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/MotionValidator.h>
@@ -41,6 +42,10 @@ constexpr std::uint64_t kRrtStream = 0x52525453;      // "RRTS"
 constexpr double kShortcutPiece_m = 10.0;
 // Turning between two key waypoints of a turn [deg].
 constexpr double kKeyArcStep_deg = 45.0;
+// Within this distance of the keep-out regions the key waypoints are the dense samples, so
+// pure pursuit (which heads for the next waypoint beyond its acceptance radius) follows the
+// path there instead of cutting towards the AUV [m].
+constexpr double kKeyNearRegions_m = 30.0;
 
 std::uint32_t local_seed(int seed, std::uint64_t stream) {
   return static_cast<std::uint32_t>(core::mix_seed(static_cast<std::uint64_t>(seed), stream));
@@ -349,15 +354,19 @@ std::vector<core::Pose2D> sample_along(const UsvDubinsSpace& space, const og::Pa
 /// changes side, and every `arc_step_rad` of turning. Consecutive pieces of the same kind
 /// (a straight cut into pieces by the shortcutting, say) merge, so along a straight the next
 /// key waypoint is its far end.
-std::vector<core::Pose2D> key_poses(const UsvDubinsSpace& space, const og::PathGeometric& path,
-                                    double radius_m, double arc_step_rad) {
-  std::vector<core::Pose2D> keys;
+using ArcPose = std::pair<double, core::Pose2D>;  // arc length along the path, pose there
+
+std::vector<ArcPose> key_poses(const UsvDubinsSpace& space, const og::PathGeometric& path,
+                               double radius_m, double arc_step_rad) {
+  std::vector<ArcPose> keys;
+  double path_arc = 0.0;  // arc length at the start of the current curve
   bool open = false;
   DubinsSegment open_kind = DubinsSegment::kStraight;
   double open_turn_rad = 0.0;
   core::Pose2D open_end{};
+  double open_end_arc = 0.0;
   const auto close = [&] {
-    if (open) keys.push_back(open_end);
+    if (open) keys.push_back({open_end_arc, open_end});
     open = false;
   };
   for (std::size_t i = 1; i < path.getStateCount(); ++i) {
@@ -376,6 +385,7 @@ std::vector<core::Pose2D> key_poses(const UsvDubinsSpace& space, const og::PathG
       if (open_kind == DubinsSegment::kStraight) {
         arc += piece;
         open_end = dubins_pose_at(from, c, arc);
+        open_end_arc = path_arc + arc;
         continue;
       }
       // A turn: a key pose every arc_step_rad of it.
@@ -386,16 +396,40 @@ std::vector<core::Pose2D> key_poses(const UsvDubinsSpace& space, const og::PathG
         left -= step;
         open_turn_rad += step / radius_m;
         open_end = dubins_pose_at(from, c, arc);
+        open_end_arc = path_arc + arc;
         if (open_turn_rad >= arc_step_rad - 1e-9) {
-          keys.push_back(open_end);
+          keys.push_back({open_end_arc, open_end});
           open_turn_rad = 0.0;
           open = left > 1e-9;
         }
       }
     }
+    path_arc += c.length_m();
   }
   close();
   return keys;
+}
+
+/// The samples every `spacing_m` of arc that lie within `near_m` of the keep-out regions:
+/// there pure pursuit must follow the path closely, not cut from corner to corner.
+std::vector<ArcPose> near_samples(const UsvDubinsSpace& space, const og::PathGeometric& path,
+                                  double spacing_m, const AuvFrame& frame, double near_m) {
+  std::vector<ArcPose> out;
+  double path_arc = 0.0;
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const core::Pose2D from = get_pose(path.getState(i - 1));
+    const DubinsCurve c = space.curve(path.getState(i - 1), path.getState(i));
+    const double length = c.length_m();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing_m - 1e-9)));
+    for (int k = 1; k <= steps; ++k) {
+      const core::Pose2D pose = dubins_pose_at(from, c, length * k / steps);
+      if (frame.clearance_m(position(pose)) < near_m) {
+        out.push_back({path_arc + length * k / steps, pose});
+      }
+    }
+    path_arc += length;
+  }
+  return out;
 }
 
 /// Heading at an intermediate zone waypoint: the bisector of the legs in and out, so the
@@ -639,9 +673,21 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
   if (!sampled.empty()) sampled.back() = rv;  // exactly the RV pose
   result.waypoints.insert(result.waypoints.end(), sampled.begin(), sampled.end());
   if (!zones.escape.empty()) result.key_waypoints.push_back(start);
-  for (const core::Pose2D& key :
-       key_poses(*space, best, turn_radius_m_, core::deg2rad(kKeyArcStep_deg))) {
-    result.key_waypoints.push_back(key);
+  {
+    // Corners everywhere, and the dense samples near the regions, in path order.
+    std::vector<ArcPose> keys =
+        key_poses(*space, best, turn_radius_m_, core::deg2rad(kKeyArcStep_deg));
+    const std::vector<ArcPose> near =
+        near_samples(*space, best, params_.search.waypoint_spacing_m, frame, kKeyNearRegions_m);
+    keys.insert(keys.end(), near.begin(), near.end());
+    std::stable_sort(keys.begin(), keys.end(),
+                     [](const ArcPose& a, const ArcPose& b) { return a.first < b.first; });
+    double last_arc = -1.0;
+    for (const ArcPose& key : keys) {
+      if (key.first - last_arc < 0.5) continue;  // a corner on a dense sample
+      result.key_waypoints.push_back(key.second);
+      last_arc = key.first;
+    }
   }
   if (result.key_waypoints.empty()) result.key_waypoints.push_back(rv);
   result.key_waypoints.back() = rv;

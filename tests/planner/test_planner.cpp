@@ -202,7 +202,18 @@ TEST(Planner, KeyWaypointsAreTheCornersOfTheSamePath) {
   const AuvFrame frame(kAuv, s.params.geometry);
   const PlannedPath path = s.planner.plan(start_at(frame, 180.0, 200.0, 90.0), kAuv);
   ASSERT_GE(path.key_waypoints.size(), 2u);
-  EXPECT_LT(path.key_waypoints.size(), path.waypoints.size() / 4);
+  EXPECT_LT(path.key_waypoints.size(), path.waypoints.size());
+  // Near the keep-out regions they are as dense as the path (no corner to cut there).
+  int near_pairs = 0;
+  for (std::size_t i = 1; i < path.key_waypoints.size(); ++i) {
+    const Point2D a = position(path.key_waypoints[i - 1]);
+    const Point2D b = position(path.key_waypoints[i]);
+    if (frame.clearance_m(a) < 25.0 && frame.clearance_m(b) < 25.0) {
+      ++near_pairs;
+      EXPECT_LE(distance(a, b), s.params.search.waypoint_spacing_m + 1e-6) << i;
+    }
+  }
+  EXPECT_GT(near_pairs, 10);  // the path from behind passes the AUV
   // Every key waypoint lies on the dense path, and the last is the RV pose.
   for (const Pose2D& key : path.key_waypoints) {
     EXPECT_LT(distance_to_path_m(key, path.waypoints), 0.5);
