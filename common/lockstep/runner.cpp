@@ -11,6 +11,7 @@
 #include "core/random.hpp"
 #include "mission/auv_tracker.hpp"
 #include "mission/guidance_mission.hpp"
+#include "planner/replan.hpp"
 #include "planner/turn_radius.hpp"
 #include "planner/zones.hpp"
 #include "sim/simulator.hpp"
@@ -45,8 +46,11 @@ const char* outcome_name(sim::ContactOutcome outcome) {
   return "unknown";
 }
 
+/// The initial-phase waypoints for the mission; with the OMPL planner, `followed` receives
+/// the dense path (what the replanning policy measures the USV's distance against).
 std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
-                                    const core::Pose2D& auv_nose) {
+                                    const core::Pose2D& auv_nose,
+                                    std::vector<core::Pose2D>* followed = nullptr) {
   const ScenarioParams& sp = setup.scenario.params;
   planner::GeometryParams geometry = sp.planner_geometry;
   geometry.rv_distance_m = setup.preset.rv_distance_m;
@@ -56,7 +60,9 @@ std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& u
   auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
   if (setup.planner) {
     try {
-      return setup.planner->plan(usv, auv).key_waypoints;
+      planner::PlannedPath planned = setup.planner->plan(usv, auv);
+      if (followed != nullptr) *followed = planned.waypoints;
+      return planned.key_waypoints;
     } catch (const planner::PlanError&) {
       // An impossible request (cannot happen with a valid scenario): the zones below.
     }
@@ -125,6 +131,9 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
   mission::GuidanceMission mission(sp.mission, setup.preset, setup.vessel.stinger);
   control::Controller controller(setup.preset, setup.controller_vessel, sp.predictor);
   control::JetGateway gateway;
+  planner::ReplanPolicy replan(setup.planner ? setup.planner->params().replan
+                                             : config::default_params<planner::ReplanParams>());
+  std::vector<core::Pose2D> followed;  // the planner's dense path, for the replan policy
 
   model::Vector3 pending_demand = model::Vector3::Zero();
   sim::StingerCommand pending_stinger = sim::StingerCommand::kNone;
@@ -150,7 +159,15 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
     const mission::MissionOutput out = mission.step(input);
     if (out.plan_requested && sp.zone_waypoints && input.auv.valid &&
         out.phase == mission::Phase::kTransit) {
-      mission.set_path(zone_path(setup, eta, input.auv.nose));
+      mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
+      replan.requested(nav.stamp_ns, input.auv.nose);
+    } else if (setup.planner && sp.zone_waypoints && input.auv.valid &&
+               out.phase == mission::Phase::kTransit &&
+               replan.decide(nav.stamp_ns, eta, input.auv.nose, followed).replan) {
+      // The AUV has drifted or turned, or the USV is far off the path: plan again from here
+      // (the planner service does this off the loop; in lockstep the clock waits).
+      mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
+      replan.requested(nav.stamp_ns, input.auv.nose);
     }
     const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
     gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);
