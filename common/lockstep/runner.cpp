@@ -8,17 +8,13 @@
 #include "control/gateway.hpp"
 #include "control/nav_filter.hpp"
 #include "core/angles.hpp"
-#include "core/random.hpp"
+#include "lockstep/initial.hpp"
 #include "mission/auv_tracker.hpp"
 #include "mission/guidance_mission.hpp"
-#include "planner/zones.hpp"
 #include "sim/simulator.hpp"
 
 namespace usv::lockstep {
 namespace {
-
-// Random stream of the run's initial conditions (the simulator uses streams 1-4).
-constexpr std::uint64_t kStartStream = 101;
 
 sim::StingerCommand to_sim(mission::StingerCommand command) {
   switch (command) {
@@ -44,22 +40,6 @@ const char* outcome_name(sim::ContactOutcome outcome) {
   return "unknown";
 }
 
-std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
-                                    const core::Pose2D& auv_nose) {
-  const ScenarioParams& sp = setup.scenario.params;
-  planner::GeometryParams geometry = sp.planner_geometry;
-  geometry.rv_distance_m = setup.preset.rv_distance_m;
-  // The planner's AUV pose sits auv_nose_offset_m behind the nose.
-  core::Pose2D auv = auv_nose;
-  auv.x_m -= geometry.auv_nose_offset_m * std::cos(auv_nose.psi_rad);
-  auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
-  const planner::AuvFrame frame(auv, geometry);
-  const planner::ZonePlan plan = planner::plan_zone_waypoints(usv, frame, sp.planner_zones);
-  std::vector<core::Pose2D> path = plan.escape;
-  path.insert(path.end(), plan.waypoints.begin(), plan.waypoints.end());
-  return path;
-}
-
 }  // namespace
 
 RunSetup make_setup(const Scenario& scenario, const control::ControlPreset& preset) {
@@ -75,26 +55,15 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
   RunResult result;
   result.seed = seed;
 
-  // Initial conditions from the run's seed: the AUV at the origin with a random heading, the
-  // USV 150-400 m away at any bearing and heading, and the disturbance directions.
-  core::RandomStream draw(seed, kStartStream);
-  const double auv_heading = draw.uniform(-core::kPi, core::kPi);
-  const double start_distance = draw.uniform(sp.start.min_distance_m, sp.start.max_distance_m);
-  const double start_bearing = draw.uniform(-core::kPi, core::kPi);
-  const double start_heading = draw.uniform(-core::kPi, core::kPi);
-  const double force_direction_deg = draw.uniform(0.0, 360.0);
-  const double current_direction_deg = draw.uniform(0.0, 360.0);
-  sim::SimParams sim_params = sp.sim;
-  if (sp.start.random_force_direction) sim_params.world_force.direction_deg = force_direction_deg;
-  if (sp.start.random_current_direction) sim_params.current.direction_deg = current_direction_deg;
-  result.start_distance_m = start_distance;
-  result.start_bearing_deg = core::rad2deg(start_bearing);
+  // Initial conditions from the run's seed (lockstep/initial.hpp, shared with the simulator
+  // service).
+  const InitialConditions initial = draw_initial_conditions(sp, seed);
+  const sim::SimParams& sim_params = initial.sim_params;
+  result.start_distance_m = initial.start_distance_m;
+  result.start_bearing_deg = core::rad2deg(initial.start_bearing_rad);
 
   sim::Simulator simulator(setup.vessel, sim_params, seed);
-  const core::Pose2D auv_start{0.0, 0.0, auv_heading};
-  simulator.reset(model::Vector3(start_distance * std::cos(start_bearing),
-                                 start_distance * std::sin(start_bearing), start_heading),
-                  model::Vector3::Zero(), auv_start);
+  simulator.reset(initial.usv_eta, model::Vector3::Zero(), initial.auv_nose);
 
   control::NavIngestFilter nav_filter(sp.nav_filter);
   mission::AuvTracker tracker(sp.tracker);
@@ -126,7 +95,7 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
     const mission::MissionOutput out = mission.step(input);
     if (out.plan_requested && sp.zone_waypoints && input.auv.valid &&
         out.phase == mission::Phase::kTransit) {
-      mission.set_path(zone_path(setup, eta, input.auv.nose));
+      mission.set_path(zone_path(sp, setup.preset, eta, input.auv.nose));
     }
     const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
     gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);

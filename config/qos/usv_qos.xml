@@ -91,6 +91,24 @@
       </qos>
     </data_reader>
 
+    <!-- control, synchronous simulation (services started with sync mode): the same as
+         control_reader but reliable, so that no tick of the lockstep-equivalent chain is lost -->
+    <data_reader profile_name="control_reader_sync">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>150000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
     <!-- event: plan/path, mission/state, stinger/state, stinger/command -->
     <data_writer profile_name="event_writer">
       <topic>
@@ -112,6 +130,26 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+
+    <!-- event, synchronous simulation: the event writers whose samples a tick must see
+         (sim/auv_fix, stinger/state, stinger/command) wait for acknowledgement in sync mode;
+         a 10 ms heartbeat makes the readers acknowledge within a few ms instead of up to
+         the default 3 s heartbeat period. -->
+    <data_writer profile_name="event_writer_sync">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <initialHeartbeatDelay><sec>0</sec><nanosec>1000000</nanosec></initialHeartbeatDelay>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+      </times>
+    </data_writer>
 
     <!-- health: one topic keyed by service name, 1 Hz -->
     <data_writer profile_name="health_writer">

@@ -1,0 +1,152 @@
+#include "adapter/service.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "dds/domain.hpp"
+#include "dds/error.hpp"
+
+namespace usv::adapter {
+
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
+void add_options(cli::ArgParser& args, ServiceOptions& o) {
+  o.domain = dds::domain_id_from_env(0);
+  o.qos = dds::default_qos_file();
+  args.option("--scenario", o.scenario, "scenario file (config/scenarios/<name>.yaml)", "FILE",
+              /*required=*/true);
+  args.option("--preset", o.preset, "gain preset name overriding the scenario's", "NAME");
+  args.option("--config", o.stack_config,
+              "service parameters (config/services/stack.yaml); default: declared defaults",
+              "FILE");
+  args.option("--domain", o.domain, "DDS domain id (default $USV_DDS_DOMAIN or 0)", "ID");
+  args.option("--qos", o.qos, "Fast DDS XML QoS profiles (default $USV_QOS_FILE or the tree's)",
+              "FILE");
+  args.option("--clock", o.clock, "stack clock: sim (sim/clock) or wall (system clock)", "KIND");
+  args.flag("--sync", o.sync,
+            "synchronous simulation: reliable control readers, wait for the inputs of a tick");
+  args.option("--startup-timeout", o.startup_timeout_s,
+              "report an input that sends nothing for this long after startup [s]", "SECONDS");
+}
+
+int run_service(const std::string& name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const config::ConfigError& e) {
+    std::cerr << name << ": configuration error: " << e.what() << std::endl;
+  } catch (const dds::DdsError& e) {
+    std::cerr << name << ": DDS error: " << e.what() << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": cannot start: " << e.what() << std::endl;
+  }
+  return 1;
+}
+
+Service::Service(const std::string& name, const ServiceOptions& options)
+    : name_(name),
+      options_(options),
+      config_(load_stack_config(options.scenario, options.preset, options.stack_config)),
+      stop_(dds::StopSignal::install()) {
+  if (options_.clock != "sim" && options_.clock != "wall") {
+    throw config::ConfigError("--clock must be sim or wall, not '" + options_.clock + "'");
+  }
+  if (options_.domain < 0 || options_.domain > dds::kMaxDomainId) {
+    throw config::ConfigError("--domain " + std::to_string(options_.domain) + " out of 0.." +
+                              std::to_string(dds::kMaxDomainId));
+  }
+  participant_ = std::make_unique<dds::Participant>(
+      dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_});
+  participant_->require_reader_profile("control_reader_sync");
+  if (options_.clock == "sim") {
+    clock_ = std::make_unique<dds::SimulatedClock>(*participant_);
+  } else {
+    clock_ = std::make_unique<dds::WallClock>();
+  }
+  health_writer_ = std::make_unique<dds::Publisher<msg::Health>>(*participant_, dds::topics::kHealth);
+  next_health_ = std::chrono::steady_clock::now();
+}
+
+Service::~Service() {
+  set_health(msg::HEALTH_STOPPING, "stopping");
+  publish_health();
+  // Give the reliable health sample a moment to reach the recorder.
+  if (health_writer_) {
+    health_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200000000));
+  }
+  health_writer_.reset();
+  clock_.reset();
+  participant_.reset();
+}
+
+dds::ReaderEventCallback Service::event_logger() {
+  return [this](const dds::ReaderEvent& event) {
+    using Kind = dds::ReaderEvent::Kind;
+    if (event.kind == Kind::kDeadlineMissed) ++deadline_misses_;
+    if (event.kind == Kind::kRejected) ++rejected_;
+    if (event.kind == Kind::kLivelinessGained) return;  // routine at startup
+    log(std::string(dds::to_string(event.kind)) + " on " + event.topic + " (total " +
+        std::to_string(event.total) + ")" + (event.detail.empty() ? "" : ": " + event.detail));
+  };
+}
+
+void Service::log(const std::string& text) {
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  char stamp[48];
+  std::snprintf(stamp, sizeof(stamp), "%.1f", core::to_seconds(clock_ ? clock_->now_ns() : 0));
+  std::cout << "[" << name_ << " t=" << stamp << "] " << text << std::endl;
+}
+
+void Service::set_health(msg::HealthLevel level, const std::string& text) {
+  std::lock_guard<std::mutex> lock(health_mutex_);
+  level_ = level;
+  health_text_ = text;
+}
+
+void Service::set_counter(const std::string& name, std::uint64_t value) {
+  std::lock_guard<std::mutex> lock(health_mutex_);
+  counters_[name] = value;
+}
+
+void Service::tick() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now < next_health_) return;
+  next_health_ = now + seconds(config_.stack.health_period_s);
+  publish_health();
+}
+
+void Service::publish_health() {
+  msg::Health h;
+  {
+    std::lock_guard<std::mutex> lock(health_mutex_);
+    h.stamp_ns(clock_ ? clock_->now_ns() : 0);
+    h.service(name_);
+    h.level(level_);
+    h.deadline_misses(deadline_misses_.load());
+    h.rejected_samples(rejected_.load());
+    for (const auto& [name, value] : counters_) {
+      if (h.counters().size() >= 16) break;
+      msg::HealthCounter c;
+      c.name(name.substr(0, 32));
+      c.value(value);
+      h.counters().push_back(c);
+    }
+    h.text(health_text_.substr(0, 256));
+  }
+  if (health_writer_) health_writer_->publish(h);
+}
+
+bool wait_until(Service& service, const std::function<bool()>& ready,
+                std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!ready()) {
+    if (service.stop().requested() || std::chrono::steady_clock::now() >= deadline) return false;
+    service.participant().wait_for_data(std::chrono::milliseconds(2), &service.stop());
+  }
+  return true;
+}
+
+}  // namespace usv::adapter

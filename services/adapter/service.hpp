@@ -1,0 +1,121 @@
+#pragma once
+// What every DDS service of the stack shares: the common command-line options, the
+// participant, the stack clock (wall on the vessel, sim/clock in simulation), the stop
+// signal, reader-event logging and counting, and the health report at 1 Hz.
+//
+//   adapter::ServiceOptions options;
+//   cli::ArgParser args("usv-controller", "...");
+//   adapter::add_options(args, options);
+//   args.parse_or_exit(argc, argv);
+//   return adapter::run_service("controller", [&] { ... return 0; });
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "adapter/stack_config.hpp"
+#include "cli/args.hpp"
+#include "dds/clock.hpp"
+#include "dds/participant.hpp"
+#include "dds/publisher.hpp"
+#include "dds/stop_signal.hpp"
+#include "dds/subscriber.hpp"
+
+namespace usv::adapter {
+
+struct ServiceOptions {
+  std::string scenario;      // scenario file (config/scenarios/<name>.yaml)
+  std::string preset;        // gain preset overriding the scenario's
+  std::string stack_config;  // config/services/stack.yaml; empty = declared defaults
+  int domain = 0;
+  std::string qos;
+  std::string clock = "sim";  // "sim": sim/clock; "wall": the system clock (vessel)
+  bool sync = false;          // synchronous simulation: reliable control readers, waits
+  double startup_timeout_s = 10.0;
+};
+
+/// Adds --scenario, --preset, --config, --domain, --qos, --clock, --sync, --startup-timeout.
+void add_options(cli::ArgParser& args, ServiceOptions& options);
+
+/// Runs `body`, turning startup errors (bad configuration, DDS entities that cannot be
+/// created) into a message on stderr naming the service and exit code 1.
+int run_service(const std::string& name, const std::function<int()>& body);
+
+class Service {
+ public:
+  Service(const std::string& name, const ServiceOptions& options);
+  ~Service();
+
+  const std::string& name() const { return name_; }
+  const ServiceOptions& options() const { return options_; }
+  const StackConfig& config() const { return config_; }
+  dds::Participant& participant() { return *participant_; }
+  dds::Clock& clock() { return *clock_; }
+  const dds::StopSignal& stop() const { return stop_; }
+  bool sync() const { return options_.sync; }
+
+  /// Reader options for a control topic: the sync-mode reliable profile when --sync, the
+  /// startup timeout, and the event logger.
+  template <class T>
+  typename dds::Subscriber<T>::Options control_reader_options() {
+    typename dds::Subscriber<T>::Options o;
+    if (options_.sync) o.profile = "control_reader_sync";
+    o.startup_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(options_.startup_timeout_s));
+    o.on_event = event_logger();
+    return o;
+  }
+  template <class T>
+  typename dds::Subscriber<T>::Options event_reader_options() {
+    typename dds::Subscriber<T>::Options o;
+    o.on_event = event_logger();
+    return o;
+  }
+  /// Logs deadline misses, rejections, startup timeouts, recoveries and liveliness changes,
+  /// and counts them for health.
+  dds::ReaderEventCallback event_logger();
+
+  /// One line on stdout, prefixed with the service name and the stack time.
+  void log(const std::string& text);
+
+  /// Health state and counters; published by tick() at health_period_s (wall time).
+  void set_health(msg::HealthLevel level, const std::string& text);
+  void set_counter(const std::string& name, std::uint64_t value);
+  /// Publishes the health report when due; call from the main loop.
+  void tick();
+  /// Publishes the health report now.
+  void publish_health();
+
+  std::uint64_t deadline_misses() const { return deadline_misses_.load(); }
+  std::uint64_t rejected_samples() const { return rejected_.load(); }
+
+ private:
+  std::string name_;
+  ServiceOptions options_;
+  StackConfig config_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Clock> clock_;
+  const dds::StopSignal& stop_;
+  std::unique_ptr<dds::Publisher<msg::Health>> health_writer_;
+  std::mutex health_mutex_;
+  msg::HealthLevel level_ = msg::HEALTH_STARTING;
+  std::string health_text_ = "starting";
+  std::map<std::string, std::uint64_t> counters_;
+  std::chrono::steady_clock::time_point next_health_;
+  std::atomic<std::uint64_t> deadline_misses_{0};
+  std::atomic<std::uint64_t> rejected_{0};
+  std::mutex log_mutex_;
+};
+
+/// Blocks (polling `take`) until `ready()` holds, `timeout` passes or a stop is requested.
+/// For the inputs of one tick that travel on different topics.
+bool wait_until(Service& service, const std::function<bool()>& ready,
+                std::chrono::nanoseconds timeout);
+
+std::chrono::nanoseconds seconds(double s);
+
+}  // namespace usv::adapter

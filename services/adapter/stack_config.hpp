@@ -1,0 +1,49 @@
+#pragma once
+// What the services of the stack read at startup: the scenario file (the same file the
+// lockstep runner reads, so both run the same logic with the same parameters), the gain
+// preset, the vessel model, and the service parameters of config/services/stack.yaml.
+#include <string>
+
+#include "config/schema.hpp"
+#include "control/gateway.hpp"
+#include "geodesy/geodesy.hpp"
+#include "ingest/pose_change.hpp"
+#include "ingest/position_gate.hpp"
+#include "lockstep/runner.hpp"
+
+namespace usv::adapter {
+
+/// Synchronous-mode waits (DESIGN.md section 4: the simulator steps as soon as the chain
+/// answered tick k).
+struct SyncParams {
+  double chain_timeout_s = 2.0;  // wall time to wait for the chain's answer, then go on
+  double input_wait_s = 0.5;     // wall time a service waits for the matching inputs of a tick
+  double plan_wait_s = 2.0;      // wall time guidance waits for a requested plan
+};
+void declare(config::Schema& schema, SyncParams& params);
+
+/// Parameters of the services themselves (config/services/stack.yaml).
+struct StackParams {
+  geodesy::GeodeticOrigin origin;  // local NED origin: the AUV nose's initial position
+  ingest::PositionGateParams position_gate;
+  ingest::PoseChangeParams auv_pose_change;
+  control::GatewayParams gateway;
+  double keep_alive_timeout_s = 0.5;  // the jets go neutral without a keep-alive this long
+  double health_period_s = 1.0;
+  SyncParams sync;
+};
+void declare(config::Schema& schema, StackParams& params);
+
+struct StackConfig {
+  lockstep::RunSetup setup;
+  StackParams stack;
+  std::string scenario_path;
+  std::string stack_path;
+};
+
+/// Loads the scenario (with `preset` overriding its preset when non-empty) and the stack
+/// parameters (defaults when `stack_path` is empty). Throws config::ConfigError.
+StackConfig load_stack_config(const std::string& scenario_path, const std::string& preset,
+                              const std::string& stack_path);
+
+}  // namespace usv::adapter

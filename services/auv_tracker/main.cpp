@@ -1,0 +1,84 @@
+// usv-auv-tracker: the AUV's fixes (sim/auv_fix: slower than the nav rate, irregular, may drop
+// out) to a tracked AUV state (auv/state) at the nav rate: one per nav/state sample, predicted
+// to its stamp, with the age of the newest fix and the pose-change flag of section 6.3.
+#include <string>
+
+#include "adapter/convert.hpp"
+#include "adapter/service.hpp"
+#include "geodesy/geodesy.hpp"
+#include "ingest/pose_change.hpp"
+#include "mission/auv_tracker.hpp"
+
+
+namespace usv {
+namespace {
+
+int run(const adapter::ServiceOptions& options) {
+  adapter::Service service("auv_tracker", options);
+  const auto& config = service.config();
+  const geodesy::LocalNed frame(config.stack.origin);
+  mission::AuvTracker tracker(config.setup.scenario.params.tracker);
+  ingest::PoseChangeDetector pose_change(config.stack.auv_pose_change);
+
+  dds::Subscriber<msg::AuvFix> fixes(service.participant(), dds::topics::kAuvFix,
+                                     service.event_reader_options<msg::AuvFix>());
+  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState,
+                                     service.control_reader_options<msg::NavState>());
+  dds::Publisher<msg::AuvState> state_writer(service.participant(), dds::topics::kAuvState);
+  service.log("ready");
+  service.publish_health();
+
+  std::uint64_t fix_count = 0, published = 0, changes = 0;
+  double last_heading = 0.0;
+  bool was_valid = false;
+  while (!service.stop().requested()) {
+    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
+    // Fixes first: the simulator sends a tick's fix before its navigation sample.
+    auto take_fixes = [&] {
+      for (const msg::AuvFix& f : fixes.take_all()) {
+        const model::Vector3 ned = frame.to_ned({f.latitude_deg(), f.longitude_deg(), 0.0});
+        if (f.heading_valid()) last_heading = f.heading_rad();
+        tracker.fix(f.stamp_ns(), core::Pose2D{ned.x(), ned.y(), last_heading});
+        ++fix_count;
+      }
+    };
+    take_fixes();
+    for (const msg::NavState& n : nav.take_all()) {
+      take_fixes();
+      const mission::AuvEstimate estimate = tracker.estimate(n.stamp_ns());
+      const bool changed = estimate.valid && pose_change.update(estimate.nose);
+      if (changed) ++changes;
+      if (estimate.valid != was_valid) {
+        service.log(estimate.valid ? "AUV track valid" : "AUV track lost: no fix within timeout");
+        was_valid = estimate.valid;
+      }
+      msg::AuvState s = adapter::to_msg(estimate, n.stamp_ns(), changed);
+      state_writer.publish(s);
+      ++published;
+    }
+    const bool stale = nav.stale();
+    service.set_health(stale || !was_valid ? (published ? msg::HEALTH_DEGRADED : msg::HEALTH_STARTING)
+                                           : msg::HEALTH_OK,
+                       stale ? "nav/state stale: no auv/state out"
+                             : (was_valid ? "tracking" : "no valid AUV fix"));
+    service.set_counter("fixes", fix_count);
+    service.set_counter("states", published);
+    service.set_counter("pose_changes", changes);
+    service.tick();
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) {
+  usv::adapter::ServiceOptions options;
+  usv::cli::ArgParser args("usv-auv-tracker",
+                      "sim/auv_fix (irregular AUV fixes) -> auv/state, one per nav/state sample, "
+                      "with fix age and pose-change flag.");
+  usv::adapter::add_options(args, options);
+  args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
+  args.parse_or_exit(argc, argv);
+  return usv::adapter::run_service("usv-auv-tracker", [&] { return usv::run(options); });
+}

@@ -1,0 +1,1 @@
+usv_executable(usv-controller SOURCES main.cpp DEPS usv_adapter)

@@ -1,0 +1,152 @@
+// usv-jet-gateway: the last line before the jets (DESIGN.md section 5). Each
+// control/thrust_demand is saturated to the bounds of the phase it was made for (the
+// guidance/reference it names, else the newest mission/state) by control::JetGateway and sent
+// on as jet/thrust_demand with a jet/keep_alive from the same loop. When demands go stale -
+// by their own stamps (gateway.stale_after_s of the stack clock), by the DDS deadline of
+// control/thrust_demand (150 ms), or none since startup - it trips: zero demand (jets idle,
+// neutral) within 300 ms, said once, and re-arms on the next fresh demand, said once.
+// Outputs not made from a fresh demand carry source_seq 0.
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "adapter/convert.hpp"
+#include "adapter/service.hpp"
+#include "control/gateway.hpp"
+
+
+namespace usv {
+namespace {
+
+int run(const adapter::ServiceOptions& options) {
+  adapter::Service service("jet_gateway", options);
+  const auto& config = service.config();
+  control::JetGateway gateway(config.stack.gateway);
+
+  std::mutex bounds_mutex;
+  std::map<std::uint64_t, msg::DemandBounds> reference_bounds;  // by guidance/reference seq
+  auto reference_options = service.control_reader_options<msg::GuidanceReference>();
+  reference_options.startup_timeout = std::chrono::nanoseconds(0);
+  reference_options.on_sample = [&](const msg::GuidanceReference& r) {
+    std::lock_guard<std::mutex> lock(bounds_mutex);
+    reference_bounds[r.seq()] = r.bounds();
+    while (reference_bounds.size() > 64) reference_bounds.erase(reference_bounds.begin());
+  };
+  dds::Subscriber<msg::GuidanceReference> references(
+      service.participant(), dds::topics::kGuidanceReference, reference_options);
+  dds::Subscriber<msg::MissionState> mission(service.participant(), dds::topics::kMissionState,
+                                             service.event_reader_options<msg::MissionState>());
+  dds::Subscriber<msg::ThrustDemand> demands(service.participant(),
+                                             dds::topics::kControlThrustDemand,
+                                             service.control_reader_options<msg::ThrustDemand>());
+  dds::Publisher<msg::ThrustDemand> jet_writer(service.participant(),
+                                               dds::topics::kJetThrustDemand);
+  dds::Publisher<msg::KeepAlive> keep_alive_writer(service.participant(),
+                                                   dds::topics::kJetKeepAlive);
+  service.log("ready: stale after " + std::to_string(config.stack.gateway.stale_after_s) +
+              " s of the stack clock or a missed deadline");
+  service.publish_health();
+
+  std::optional<msg::DemandBounds> mission_bounds;
+  bool tripped = true;
+  bool ever_fresh = false;
+  std::string trip_reason = "no demand since startup";
+  std::uint64_t trips = 0, rearms = 0, forwarded = 0, watchdog = 0, no_bounds = 0;
+  core::TimeNs newest_stamp = 0, last_publish_stamp = -1;
+  auto last_publish_wall = std::chrono::steady_clock::now();
+  const auto wall_period = std::chrono::milliseconds(100);
+  service.log("TRIPPED: " + trip_reason + " (zero demand)");
+
+  while (!service.stop().requested()) {
+    service.participant().wait_for_data(std::chrono::milliseconds(10), &service.stop());
+    for (const auto& m : mission.take_all()) mission_bounds = m.bounds();
+    const std::vector<msg::ThrustDemand> fresh = demands.take_all();
+    std::uint64_t source_seq = 0;
+    for (const msg::ThrustDemand& d : fresh) {
+      std::optional<msg::DemandBounds> bounds;
+      {
+        std::lock_guard<std::mutex> lock(bounds_mutex);
+        const auto it = reference_bounds.find(d.source_seq());
+        if (it != reference_bounds.end()) bounds = it->second;
+      }
+      if (!bounds) bounds = mission_bounds;
+      control::DemandLimits limits{0.0, 0.0, 0.0};  // no known bounds: nothing passes
+      if (bounds) {
+        limits = adapter::from_msg(*bounds);
+      } else if (no_bounds++ == 0) {
+        service.log("demand without known phase bounds: held at zero");
+      }
+      gateway.receive(adapter::from_msg(d), limits, d.stamp_ns());
+      newest_stamp = std::max(newest_stamp, d.stamp_ns());
+      source_seq = d.seq();
+      ever_fresh = true;
+    }
+    const core::TimeNs now = std::max(service.clock().now_ns(), newest_stamp);
+    const bool wall_due = std::chrono::steady_clock::now() - last_publish_wall >= wall_period;
+    const bool stack_due =
+        last_publish_stamp >= 0 && now - last_publish_stamp >= 2 * core::kControlPeriodNs;
+    if (fresh.empty() && !wall_due && !stack_due) {
+      service.tick();
+      continue;
+    }
+    const control::GatewayOutput out = gateway.output(now);
+    const bool deadline_stale = fresh.empty() && demands.stale();
+    std::string reason;
+    if (!ever_fresh) {
+      reason = "no demand since startup";
+    } else if (deadline_stale) {
+      reason = "control/thrust_demand missed its DDS deadline";
+    } else if (out.stale) {
+      reason = "demand stale by its own stamp (older than " +
+               std::to_string(config.stack.gateway.stale_after_s) + " s)";
+    }
+    if (out.rejected && !fresh.empty()) service.log("non-finite demand rejected");
+    const bool trip_now = !reason.empty();
+    if (trip_now && !tripped) {
+      ++trips;
+      service.log("TRIPPED: " + reason + " (zero demand)");
+    } else if (!trip_now && tripped) {
+      ++rearms;
+      service.log("RE-ARMED: fresh demands again");
+    }
+    tripped = trip_now;
+    trip_reason = reason;
+    const control::Vector3 demand = tripped ? control::Vector3::Zero() : out.demand_pct;
+    msg::ThrustDemand jet = adapter::to_msg(demand, now, fresh.empty() ? 0 : source_seq);
+    jet_writer.publish(jet);
+    msg::KeepAlive keep_alive;
+    keep_alive.stamp_ns(now);
+    keep_alive_writer.publish(keep_alive);
+    if (fresh.empty()) ++watchdog; else ++forwarded;
+    last_publish_stamp = now;
+    last_publish_wall = std::chrono::steady_clock::now();
+
+    service.set_health(tripped ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
+                       tripped ? "tripped: " + trip_reason : "armed");
+    service.set_counter("trips", trips);
+    service.set_counter("rearms", rearms);
+    service.set_counter("forwarded", forwarded);
+    service.set_counter("watchdog_outputs", watchdog);
+    service.set_counter("rejected_nonfinite", static_cast<std::uint64_t>(gateway.rejected_count()));
+    service.tick();
+  }
+  // Leave the jets at zero on a clean stop.
+  msg::ThrustDemand zero = adapter::to_msg(control::Vector3::Zero(), service.clock().now_ns(), 0);
+  jet_writer.publish(zero);
+  return 0;
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) {
+  usv::adapter::ServiceOptions options;
+  usv::cli::ArgParser args("usv-jet-gateway",
+                      "control/thrust_demand -> jet/thrust_demand + jet/keep_alive: saturation to "
+                      "the phase's bounds, zero demand when demands go stale.");
+  usv::adapter::add_options(args, options);
+  args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
+  args.parse_or_exit(argc, argv);
+  return usv::adapter::run_service("usv-jet-gateway", [&] { return usv::run(options); });
+}

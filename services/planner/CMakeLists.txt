@@ -1,0 +1,1 @@
+usv_executable(usv-planner SOURCES main.cpp DEPS usv_adapter)

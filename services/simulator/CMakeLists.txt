@@ -1,0 +1,1 @@
+usv_executable(usv-simulator SOURCES main.cpp DEPS usv_adapter)
