@@ -4,6 +4,7 @@
 // and exits non-zero when the mission fails or a process dies unexpectedly (or, with
 // --restart, brings a dead service back, up to three times each).
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,6 +48,8 @@ pid_t spawn(const std::vector<std::string>& argv) {
   args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
+    // A service never outlives its launcher (a killed launcher takes the stack with it).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
     execv(args[0], args.data());
     std::fprintf(stderr, "usv-stack: cannot run %s\n", args[0]);
     _exit(127);

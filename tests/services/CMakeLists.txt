@@ -1,0 +1,11 @@
+# Integration tests of the process stack over loopback DDS (each test process on its own DDS
+# domain). They drive the executables in build/bin.
+add_library(usv_stack_test_support STATIC stack_support.cpp)
+target_include_directories(usv_stack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(usv_stack_test_support PUBLIC usv_adapter usv_mcap PRIVATE usv_warnings)
+target_compile_definitions(usv_stack_test_support PUBLIC USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         USV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+usv_test(test_stack_sync SOURCES test_stack_sync.cpp DEPS usv_stack_test_support usv_lockstep
+         LABELS integration TIMEOUT 150)
+add_dependencies(test_stack_sync usv-stack)

@@ -1,0 +1,108 @@
+// The process stack in synchronous mode over loopback DDS (each test on its own domain):
+// a full recovery in the normal scenario, and the same mission as the lockstep runner for the
+// same seed. Every recording is also checked for demands outside the phase bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "adapter/convert.hpp"
+#include "core/angles.hpp"
+#include "core/time.hpp"
+#include "lockstep_reference.hpp"
+#include "stack_support.hpp"
+
+namespace usv::test {
+namespace {
+
+const std::string kNormal = kConfig + "scenarios/normal.yaml";
+
+std::string recording_path(const std::string& name) {
+  return std::string(USV_BINARY_DIR) + "/tests/" + name + "-" +
+         std::to_string(dds::domain_id_for_this_process()) + ".mcap";
+}
+
+TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
+  const lockstep::RunSetup setup = lockstep_setup(kNormal);
+  // A seed the current gains recover in lockstep (the stack must then recover too).
+  const std::uint64_t seed = first_recovering_seed(setup, 1, 60);
+  ASSERT_NE(seed, 0u) << "no seed in 1..60 recovers in lockstep with the current gains";
+  const std::string record = recording_path("sync-normal");
+  Process stack(stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record",
+                                         record}));
+  const int code = stack.wait(110s);
+  const std::string out = stack.output();
+  EXPECT_EQ(code, 0) << out.substr(out.size() > 4000 ? out.size() - 4000 : 0);
+  EXPECT_NE(out.find("OUTCOME: RECOVERED"), std::string::npos);
+  const Recording recording = read_recording(record);
+  EXPECT_TRUE(recording.summary.complete);
+  std::size_t checked = 0;
+  EXPECT_EQ(demands_outside_bounds(recording, checked), "");
+  EXPECT_GT(checked, 1000u);
+  // The simulator truly latched the AUV.
+  bool latched = false;
+  for (const auto& t : recording.all<msg::SimTruth>("sim/truth")) {
+    for (const auto& c : t.contacts()) latched = latched || c.captured();
+  }
+  EXPECT_TRUE(latched);
+}
+
+TEST(StackSync, SameSeedGivesTheLockstepMission) {
+  const lockstep::RunSetup setup = lockstep_setup(kNormal);
+  const std::uint64_t seed = 3;
+  std::vector<LockstepTick> ticks;
+  const lockstep::RunResult reference = lockstep_run(setup, seed, ticks);
+  const std::string record = recording_path("sync-vs-lockstep");
+  Process stack(stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record",
+                                         record}));
+  const int code = stack.wait(110s);
+  ASSERT_GE(code, 0) << "stack did not finish";
+  const Recording recording = read_recording(record);
+
+  // Phase sequence, with the tick of each transition.
+  std::vector<msg::MissionState> changes;
+  for (const auto& m : recording.all<msg::MissionState>("mission/state")) {
+    if (changes.empty() || changes.back().phase() != m.phase() ||
+        changes.back().attempt() != m.attempt()) {
+      changes.push_back(m);
+    }
+  }
+  ASSERT_FALSE(changes.empty());
+  std::size_t i = changes.front().phase() == msg::IDLE ? 1 : 0;
+  ASSERT_EQ(changes.size() - i, reference.transitions.size());
+  for (const auto& t : reference.transitions) {
+    const auto& m = changes[i++];
+    EXPECT_EQ(mission::phase_name(adapter::from_msg(m.phase())), t.to);
+    EXPECT_NEAR(core::to_seconds(m.phase_since_ns()), t.t_s, 1e-6) << t.to;
+  }
+
+  // Trajectory: the true pose of each tick against the lockstep's. Not bit-equal: the stack
+  // passes positions through geodetic coordinates (GeographicLib, ~1e-9 m round trip) and
+  // rebuilds the last AUV fix from the extrapolated estimate, so the chain's inputs differ
+  // from lockstep's in the last bits. The closed loop keeps the difference at that level
+  // (measured 4e-9 m, 3e-8 deg over a 420 s mission); tolerance 1 um and 1e-5 deg.
+  std::map<long, const LockstepTick*> by_tick;
+  for (const auto& t : ticks) by_tick[std::lround(t.t_s * 10.0)] = &t;
+  double worst_m = 0.0, worst_deg = 0.0;
+  std::size_t compared = 0;
+  for (const auto& truth : recording.all<msg::SimTruth>("sim/truth")) {
+    const auto it = by_tick.find(std::lround(core::to_seconds(truth.stamp_ns()) * 10.0));
+    if (it == by_tick.end()) continue;
+    worst_m = std::max(worst_m, std::hypot(truth.usv_eta().x_m() - it->second->x_m,
+                                           truth.usv_eta().y_m() - it->second->y_m));
+    worst_deg = std::max(
+        worst_deg, std::abs(core::rad2deg(core::ssa(core::deg2rad(it->second->psi_deg) -
+                                                    truth.usv_eta().psi_rad()))));
+    ++compared;
+  }
+  std::printf("compared %zu ticks: worst position difference %.3g m, heading %.3g deg\n",
+              compared, worst_m, worst_deg);
+  EXPECT_GT(compared, ticks.size() * 9 / 10);
+  EXPECT_LT(worst_m, 1e-6);
+  EXPECT_LT(worst_deg, 1e-5);
+  std::size_t checked = 0;
+  EXPECT_EQ(demands_outside_bounds(recording, checked), "");
+}
+
+}  // namespace
+}  // namespace usv::test
