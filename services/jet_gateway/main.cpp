@@ -23,6 +23,7 @@ int run(const adapter::ServiceOptions& options) {
   adapter::Service service("jet_gateway", options);
   const auto& config = service.config();
   control::JetGateway gateway(config.stack.gateway);
+  const double stale_after_s = config.stack.gateway.stale_after_s;
 
   std::mutex bounds_mutex;
   std::map<std::uint64_t, msg::DemandBounds> reference_bounds;  // by guidance/reference seq
@@ -84,8 +85,10 @@ int run(const adapter::ServiceOptions& options) {
     }
     const core::TimeNs now = std::max(service.clock().now_ns(), newest_stamp);
     const bool wall_due = std::chrono::steady_clock::now() - last_publish_wall >= wall_period;
+    // A tick went by without a demand, or the held demand has just gone stale: say so now.
     const bool stack_due =
-        last_publish_stamp >= 0 && now - last_publish_stamp >= 2 * core::kControlPeriodNs;
+        (last_publish_stamp >= 0 && now - last_publish_stamp >= 2 * core::kControlPeriodNs) ||
+        (!tripped && ever_fresh && core::to_seconds(now - newest_stamp) > stale_after_s);
     if (fresh.empty() && !wall_due && !stack_due) {
       service.tick();
       continue;

@@ -90,7 +90,7 @@ void stop_child(Child& c, std::chrono::milliseconds grace) {
 
 int stack_main(int argc, char** argv) {
   std::string scenario, record, preset, stack_config, qos = dds::default_qos_file();
-  double time_warp = 1.0, max_wall_s = 0.0;
+  double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0;
   int seed = 1, domain = dds::domain_id_from_env(0);
   bool sync = false, restart = false;
   cli::ArgParser args("usv-stack",
@@ -109,6 +109,10 @@ int stack_main(int argc, char** argv) {
   args.option("--domain", domain, "DDS domain id (default $USV_DDS_DOMAIN or 0)", "ID");
   args.option("--qos", qos, "Fast DDS XML QoS profiles", "FILE");
   args.flag("--restart", restart, "restart a service that dies (up to 3 times each)");
+  args.option("--duration", duration_s,
+              "stop after this much simulated time [s] (exit 0 unless the mission failed); 0: "
+              "run to the outcome",
+              "SECONDS");
   args.option("--max-wall", max_wall_s, "give up after this much wall time [s]; 0: no limit",
               "SECONDS");
   args.epilog(
@@ -245,6 +249,12 @@ int stack_main(int argc, char** argv) {
       if (!terminal && !died && core::to_seconds(clock.now_ns()) > time_limit_s) {
         outcome = "time limit reached in " + std::string(mission::phase_name(phase));
         exit_code = 1;
+        break;
+      }
+      if (duration_s > 0.0 && !terminal && !died &&
+          core::to_seconds(clock.now_ns()) >= duration_s) {
+        outcome = "--duration reached in " + std::string(mission::phase_name(phase));
+        exit_code = 0;
         break;
       }
       if (max_wall_s > 0.0 && now_wall - wall_start > adapter::seconds(max_wall_s)) {

@@ -9,3 +9,12 @@ target_compile_definitions(usv_stack_test_support PUBLIC USV_SOURCE_DIR="${PROJE
 usv_test(test_stack_sync SOURCES test_stack_sync.cpp DEPS usv_stack_test_support usv_lockstep
          LABELS integration TIMEOUT 150)
 add_dependencies(test_stack_sync usv-stack)
+
+usv_test(test_stack_faults SOURCES test_stack_faults.cpp DEPS usv_stack_test_support
+         LABELS integration TIMEOUT 120)
+add_dependencies(test_stack_faults usv-stack)
+
+# Real time: takes a minute and more by design; in the default run (label slow, not long).
+usv_test(test_stack_realtime SOURCES test_stack_realtime.cpp DEPS usv_stack_test_support
+         LABELS "integration;slow" TIMEOUT 150)
+add_dependencies(test_stack_realtime usv-stack)
