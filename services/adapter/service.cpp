@@ -1,6 +1,11 @@
 #include "adapter/service.hpp"
 
+#include <sched.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -29,6 +34,9 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
   args.option("--clock", o.clock, "stack clock: sim (sim/clock) or wall (system clock)", "KIND");
   args.flag("--sync", o.sync,
             "synchronous simulation: reliable control readers, wait for the inputs of a tick");
+  args.option("--rt-priority", o.rt_priority,
+              "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal",
+              "N");
   args.option("--startup-timeout", o.startup_timeout_s,
               "report an input that sends nothing for this long after startup [s]", "SECONDS");
 }
@@ -57,6 +65,15 @@ Service::Service(const std::string& name, const ServiceOptions& options)
   if (options_.domain < 0 || options_.domain > dds::kMaxDomainId) {
     throw config::ConfigError("--domain " + std::to_string(options_.domain) + " out of 0.." +
                               std::to_string(dds::kMaxDomainId));
+  }
+  if (options_.rt_priority > 0) {
+    // Before the participant exists, so that its threads inherit the policy.
+    sched_param param{};
+    param.sched_priority = std::min(options_.rt_priority, 99);
+    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+      std::cerr << name_ << ": warning: cannot use SCHED_FIFO priority " << param.sched_priority
+                << " (" << std::strerror(errno) << "): running at normal priority" << std::endl;
+    }
   }
   participant_ = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_});

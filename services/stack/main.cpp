@@ -91,7 +91,7 @@ void stop_child(Child& c, std::chrono::milliseconds grace) {
 int stack_main(int argc, char** argv) {
   std::string scenario, record, preset, stack_config, qos = dds::default_qos_file();
   double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0;
-  int seed = 1, domain = dds::domain_id_from_env(0);
+  int seed = 1, domain = dds::domain_id_from_env(0), rt_priority = 0;
   bool sync = false, restart = false;
   cli::ArgParser args("usv-stack",
                       "Runs a simulated recovery through the process stack: the eight services "
@@ -108,6 +108,9 @@ int stack_main(int argc, char** argv) {
   args.option("--config", stack_config, "service parameters (config/services/stack.yaml)", "FILE");
   args.option("--domain", domain, "DDS domain id (default $USV_DDS_DOMAIN or 0)", "ID");
   args.option("--qos", qos, "Fast DDS XML QoS profiles", "FILE");
+  args.option("--rt-priority", rt_priority,
+              "run the services under SCHED_FIFO at this priority (as on the vessel); 0: normal",
+              "N");
   args.flag("--restart", restart, "restart a service that dies (up to 3 times each)");
   args.option("--duration", duration_s,
               "stop after this much simulated time [s] (exit 0 unless the mission failed); 0: "
@@ -145,6 +148,7 @@ int stack_main(int argc, char** argv) {
   if (!preset.empty()) common.insert(common.end(), {"--preset", preset});
   if (!stack_config.empty()) common.insert(common.end(), {"--config", stack_config});
   if (sync) common.push_back("--sync");
+  if (rt_priority > 0) common.insert(common.end(), {"--rt-priority", std::to_string(rt_priority)});
   auto command = [&](const std::string& exe, std::vector<std::string> extra) {
     std::vector<std::string> a{(bin / exe).string()};
     a.insert(a.end(), common.begin(), common.end());

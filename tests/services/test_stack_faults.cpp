@@ -14,13 +14,14 @@ namespace {
 TEST(StackFaults, KilledControllerLeavesTheGatewayAtZeroWithin300ms) {
   const std::string record = std::string(USV_BINARY_DIR) + "/tests/kill-controller-" +
                              std::to_string(dds::domain_id_for_this_process()) + ".mcap";
-  Process stack(stack_command("calm", {"--time-warp", "5", "--seed", "2", "--record", record}));
+  Process stack(stack_command("calm", {"--time-warp", "2", "--seed", "2", "--rt-priority", "20",
+                                       "--record", record}));
   ASSERT_TRUE(stack.wait_for_output("IDLE -> TRANSIT", 30s)) << stack.output();
   std::smatch match;
   const std::string started = stack.output();
   ASSERT_TRUE(std::regex_search(started, match, std::regex("started controller \\(pid (\\d+)\\)")));
   const pid_t controller = static_cast<pid_t>(std::stol(match[1]));
-  std::this_thread::sleep_for(4s);  // about 20 s of simulated transit at time warp 5
+  std::this_thread::sleep_for(8s);  // about 16 s of simulated transit at time warp 2
   ASSERT_EQ(::kill(controller, SIGKILL), 0);
   const int code = stack.wait(30s);
   const std::string out = stack.output();

@@ -1,6 +1,8 @@
 // The process stack in real time (time warp 1) for more than 60 s at 10 Hz: no deadline
 // miss on any reader of the stack (control topics at 150 ms, health at 3 s), the chain at
-// 10 Hz, and no demand outside the phase bounds.
+// 10 Hz, and no demand outside the phase bounds. The services run under SCHED_FIFO
+// (--rt-priority), as they would on the vessel, so that other work on the machine cannot
+// starve the 10 Hz loop.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -14,7 +16,7 @@ namespace {
 TEST(StackRealTime, SixtySecondsAtTenHertzWithoutDeadlineMisses) {
   const std::string record = std::string(USV_BINARY_DIR) + "/tests/realtime-" +
                              std::to_string(dds::domain_id_for_this_process()) + ".mcap";
-  Process stack(stack_command("calm", {"--time-warp", "1", "--seed", "1", "--duration", "62",
+  Process stack(stack_command("calm", {"--time-warp", "1", "--seed", "1", "--duration", "62", "--rt-priority", "20",
                                        "--record", record}));
   const int code = stack.wait(100s);
   const std::string out = stack.output();
