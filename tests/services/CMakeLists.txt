@@ -18,3 +18,7 @@ add_dependencies(test_stack_faults usv-stack)
 usv_test(test_stack_realtime SOURCES test_stack_realtime.cpp DEPS usv_stack_test_support
          LABELS "integration;slow" TIMEOUT 150)
 add_dependencies(test_stack_realtime usv-stack)
+
+usv_test(test_jet_gateway SOURCES test_jet_gateway.cpp DEPS usv_stack_test_support
+         LABELS integration TIMEOUT 60)
+add_dependencies(test_jet_gateway usv-jet-gateway)
