@@ -9,6 +9,7 @@ geometry:
   corridor_width_m: 30.0     # red corridor of figure 4.2 (its size is not given)
   corridor_length_m: 60.0
   clearance_margin_m: 2.0
+  rv_heading: auv           # goal = the RV pose (AUV heading); "arrival": point at the RV point
 
 zones:
   side_lane_offset_m: 40.0   # WP 1 / WP 2 lateral offset from the AUV's centre line
@@ -20,11 +21,13 @@ turn:
 
 search:
   time_budget_s: 0.04
-  max_iterations: 1500
+  max_iterations: 300
   seed: 1
   goal_bias: 0.05
   waypoint_spacing_m: 2.0
   check_resolution_m: 1.0
+  rewire_factor: 0.05
+  neighbour_candidate_factor: 3
 
 replan:
   auv_moved_m: 5.0

@@ -4,6 +4,7 @@
 
 #include "core/angles.hpp"
 #include "core/random.hpp"
+#include "planner/planner.hpp"
 #include "planner/zones.hpp"
 
 namespace usv::lockstep {
@@ -30,14 +31,22 @@ InitialConditions draw_initial_conditions(const ScenarioParams& sp, std::uint64_
   return ic;
 }
 
-std::vector<core::Pose2D> zone_path(const ScenarioParams& sp, const control::ControlPreset& preset,
-                                    const core::Pose2D& usv, const core::Pose2D& auv_nose) {
+std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
+                                    const core::Pose2D& auv_nose) {
+  const ScenarioParams& sp = setup.scenario.params;
   planner::GeometryParams geometry = sp.planner_geometry;
-  geometry.rv_distance_m = preset.rv_distance_m;
+  geometry.rv_distance_m = setup.preset.rv_distance_m;
   // The planner's AUV pose sits auv_nose_offset_m behind the nose.
   core::Pose2D auv = auv_nose;
   auv.x_m -= geometry.auv_nose_offset_m * std::cos(auv_nose.psi_rad);
   auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
+  if (setup.planner) {
+    try {
+      return setup.planner->plan(usv, auv).key_waypoints;
+    } catch (const planner::PlanError&) {
+      // An impossible request (cannot happen with a valid scenario): the zones below.
+    }
+  }
   const planner::AuvFrame frame(auv, geometry);
   const planner::ZonePlan plan = planner::plan_zone_waypoints(usv, frame, sp.planner_zones);
   std::vector<core::Pose2D> path = plan.escape;

@@ -7,6 +7,7 @@
 
 #include "control/preset.hpp"
 #include "core/pose.hpp"
+#include "lockstep/runner.hpp"
 #include "lockstep/scenario.hpp"
 #include "model/vessel_model.hpp"
 #include "sim/simulator.hpp"
@@ -28,10 +29,10 @@ struct InitialConditions {
 /// heading, and the disturbance directions, all from the run's seed.
 InitialConditions draw_initial_conditions(const ScenarioParams& params, std::uint64_t seed);
 
-/// The initial-phase waypoints by the zones of figure 4.2 (escape waypoints first), for a
-/// USV pose and the AUV nose pose; the last waypoint is the RV point.
-std::vector<core::Pose2D> zone_path(const ScenarioParams& params,
-                                    const control::ControlPreset& preset, const core::Pose2D& usv,
+/// The initial-phase waypoints for a USV pose and the AUV nose pose: the OMPL planner's key
+/// waypoints when the setup has one (scenario ompl_planner), else the zones of figure 4.2
+/// (escape waypoints first); the last waypoint is the RV point.
+std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
                                     const core::Pose2D& auv_nose);
 
 }  // namespace usv::lockstep

@@ -11,6 +11,7 @@
 #include "lockstep/initial.hpp"
 #include "mission/auv_tracker.hpp"
 #include "mission/guidance_mission.hpp"
+#include "planner/turn_radius.hpp"
 #include "sim/simulator.hpp"
 
 namespace usv::lockstep {
@@ -43,10 +44,26 @@ const char* outcome_name(sim::ContactOutcome outcome) {
 }  // namespace
 
 RunSetup make_setup(const Scenario& scenario, const control::ControlPreset& preset) {
-  RunSetup setup{scenario, preset, model::load_vessel(scenario.vessel_path), {}};
+  RunSetup setup{scenario, preset, model::load_vessel(scenario.vessel_path), {}, nullptr};
   setup.controller_vessel = setup.vessel;
   setup.controller_vessel.raised.I_z *= scenario.params.controller_model.I_z_scale;
   setup.controller_vessel.submerged.I_z *= scenario.params.controller_model.I_z_scale;
+  if (scenario.params.ompl_planner) {
+    planner::PlannerParams params = config::default_params<planner::PlannerParams>();
+    params.geometry = scenario.params.planner_geometry;
+    params.geometry.rv_distance_m = preset.rv_distance_m;
+    params.zones = scenario.params.planner_zones;
+    params.turn = scenario.params.planner_turn;
+    params.search = scenario.params.planner_search;
+    // Lockstep: the simulated clock waits for the plan, and the wall-clock cap would make
+    // the run depend on the machine's load; the iteration cap alone bounds the search.
+    params.search.time_budget_s = 10.0;
+    planner::check_consistent(params, scenario.path);
+    // R_min from the model the USV's software has (the controller's view of the vessel).
+    const planner::TurnRadius radius =
+        planner::derive_turn_radius(model::HydroModel(setup.controller_vessel.raised), params.turn);
+    setup.planner = std::make_shared<const planner::Planner>(params, radius.planning_radius_m);
+  }
   return setup;
 }
 
@@ -95,7 +112,7 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
     const mission::MissionOutput out = mission.step(input);
     if (out.plan_requested && sp.zone_waypoints && input.auv.valid &&
         out.phase == mission::Phase::kTransit) {
-      mission.set_path(zone_path(sp, setup.preset, eta, input.auv.nose));
+      mission.set_path(zone_path(setup, eta, input.auv.nose));
     }
     const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
     gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);

@@ -36,14 +36,22 @@ void declare(config::Schema& s, ScenarioParams& p) {
   s.group("mission", p.mission, "mission state machine");
   s.group("planner_geometry", p.planner_geometry, "initial-phase planner geometry (figure 4.2)");
   s.group("planner_zones", p.planner_zones, "initial-phase planner zones (figure 4.2)");
+  s.flag("ompl_planner", p.ompl_planner, false,
+         "initial-phase path by the OMPL planner (Dubins curves, seeded by the zones) instead "
+         "of the zone waypoints; needs zone_waypoints");
+  s.group("planner_turn", p.planner_turn, "planner: inputs of the minimum turning radius");
+  s.group("planner_search", p.planner_search, "planner: OMPL search and output sampling");
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const std::string& overrides) {
   Scenario scenario;
   scenario.path = path;
   const std::filesystem::path file(path);
   scenario.name = file.stem().string();
-  scenario.params = config::load_params<ScenarioParams>(path);
+  config::Schema schema;
+  declare(schema, scenario.params);
+  config::load_file(path, schema);
+  if (!overrides.empty()) config::load_text(overrides, "--set", schema);
   const std::filesystem::path folder = file.parent_path();
   scenario.presets_dir = (folder / ".." / "presets").lexically_normal().string();
   scenario.vessel_path = (folder / scenario.params.vessel_file).lexically_normal().string();

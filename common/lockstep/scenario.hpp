@@ -44,6 +44,9 @@ struct ScenarioParams {
   mission::MissionParams mission;
   planner::GeometryParams planner_geometry;
   planner::ZoneParams planner_zones;
+  bool ompl_planner = false;  // initial-phase path by the OMPL planner, seeded by the zones
+  planner::TurnParams planner_turn;
+  planner::SearchParams planner_search;
 };
 void declare(config::Schema& schema, ScenarioParams& params);
 
@@ -55,6 +58,8 @@ struct Scenario {
   std::string vessel_path;
   ScenarioParams params;
 };
-Scenario load_scenario(const std::string& path);
+/// Loads a scenario file, then applies `overrides` (YAML text with the same keys, e.g.
+/// "{mission: {max_attempts: 5}}") on top; throws config::ConfigError.
+Scenario load_scenario(const std::string& path, const std::string& overrides = "");
 
 }  // namespace usv::lockstep

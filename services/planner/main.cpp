@@ -28,8 +28,9 @@ int run(const adapter::ServiceOptions& options) {
   dds::Publisher<msg::PlannedPath> path_writer(service.participant(), dds::topics::kPlanPath);
   adapter::StampedHistory<msg::NavState> nav_history;
   adapter::StampedHistory<msg::AuvState> auv_history;
-  service.log(sp.zone_waypoints ? "ready: figure 4.2 zone waypoints"
-                                : "ready: zone waypoints off in the scenario (no plans)");
+  service.log(!sp.zone_waypoints ? "ready: initial-phase waypoints off in the scenario (no plans)"
+              : config.setup.planner ? "ready: OMPL planner, figure 4.2 zones as fallback"
+                                     : "ready: figure 4.2 zone waypoints");
   service.publish_health();
 
   core::TimeNs planned_for_ns = -1;
@@ -68,11 +69,11 @@ int run(const adapter::ServiceOptions& options) {
       const core::Pose2D usv{n->x_m(), n->y_m(), n->psi_rad()};
       const core::Pose2D nose{a->pose().x_m(), a->pose().y_m(), a->pose().psi_rad()};
       const std::vector<core::Pose2D> path =
-          lockstep::zone_path(sp, config.setup.preset, usv, nose);
+          lockstep::zone_path(config.setup, usv, nose);
       msg::PlannedPath p;
       p.stamp_ns(t);
       p.plan_id(++plan_id);
-      p.source("waypoint_zones");
+      p.source(config.setup.planner ? "ompl" : "waypoint_zones");
       double length = 0.0;
       core::Pose2D previous = usv;
       for (const core::Pose2D& wp : path) {

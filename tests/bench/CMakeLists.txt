@@ -2,6 +2,10 @@ find_package(benchmark REQUIRED)
 # Benchmarks print figures; they are not tests. `cmake --build build --target bench` runs them.
 add_custom_target(bench)
 
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE usv_planner usv_model benchmark::benchmark usv_warnings)
+add_dependencies(bench bench_planner)
+
 # Simulator steps per second (io and physics): bench_simulator.
 add_executable(bench_simulator bench_simulator.cpp)
 target_link_libraries(bench_simulator PRIVATE usv_sim benchmark::benchmark usv_warnings)
