@@ -12,3 +12,9 @@ target_link_libraries(bench_simulator PRIVATE usv_sim benchmark::benchmark usv_w
 target_compile_definitions(bench_simulator PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_custom_target(run_bench_simulator COMMAND bench_simulator DEPENDS bench_simulator VERBATIM)
 add_dependencies(bench run_bench_simulator)
+
+# DDS layer: validation, (de)serialisation and the cross-process loopback round trip.
+add_executable(bench_dds bench_dds.cpp)
+target_link_libraries(bench_dds PRIVATE usv_dds benchmark::benchmark usv_warnings)
+target_compile_definitions(bench_dds PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench bench_dds)
