@@ -8,8 +8,8 @@
 namespace usv::ingest {
 
 struct PoseChangeParams {
-  double shift_m = 3.0;       // moved this far since the last flagged pose
-  double heading_deg = 8.0;   // or turned this much
+  double shift_m = 3.0;      // moved this far since the last flagged pose
+  double heading_deg = 8.0;  // or turned this much
 };
 void declare(config::Schema& schema, PoseChangeParams& params);
 

@@ -20,17 +20,17 @@ void declare(config::Schema& schema, PositionGateParams& params);
 struct GatedPosition {
   double north_m = 0.0;
   double east_m = 0.0;
-  bool rejected = false;        // the measured position was replaced by the dead-reckoned one
-  bool reinitialised = false;   // a sustained jump was accepted on this sample
-  double innovation_m = 0.0;    // measured minus predicted position
+  bool rejected = false;       // the measured position was replaced by the dead-reckoned one
+  bool reinitialised = false;  // a sustained jump was accepted on this sample
+  double innovation_m = 0.0;   // measured minus predicted position
 };
 
 class PositionJumpGate {
  public:
   explicit PositionJumpGate(const PositionGateParams& params = {}) : params_(params) {}
   /// One sample: measured position [m, NED], heading [rad] and BODY velocity [m/s].
-  GatedPosition step(core::TimeNs t_ns, double north_m, double east_m, double psi_rad,
-                     double u_m_s, double v_m_s);
+  GatedPosition step(core::TimeNs t_ns, double north_m, double east_m, double psi_rad, double u_m_s,
+                     double v_m_s);
   void reset() { has_previous_ = false; }
 
  private:

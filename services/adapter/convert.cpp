@@ -35,10 +35,9 @@ control::DemandLimits from_msg(const msg::DemandBounds& b) {
 }
 
 namespace {
-constexpr control::ControlLaw kLaws[] = {control::ControlLaw::kIdle, control::ControlLaw::kTransit,
-                                         control::ControlLaw::kApproach,
-                                         control::ControlLaw::kAlign,
-                                         control::ControlLaw::kSpeedHeading};
+constexpr control::ControlLaw kLaws[] = {
+    control::ControlLaw::kIdle, control::ControlLaw::kTransit, control::ControlLaw::kApproach,
+    control::ControlLaw::kAlign, control::ControlLaw::kSpeedHeading};
 constexpr const char* kSmcMode = "smc_heading";
 constexpr const char* kPidMode = "pid_heading";
 }  // namespace
@@ -79,8 +78,8 @@ std::string from_msg(const msg::GuidanceReference& m, control::Reference& r) {
   if (m.control_mode() != kSmcMode && m.control_mode() != kPidMode) {
     return "unknown control_mode '" + m.control_mode().to_string() + "'";
   }
-  for (const double value : {m.target_psi_rad(), m.heading_ref_rate_radps(),
-                             m.submerged_fraction()}) {
+  for (const double value :
+       {m.target_psi_rad(), m.heading_ref_rate_radps(), m.submerged_fraction()}) {
     if (!std::isfinite(value)) return "non-finite reference field";
   }
   r.stamp_ns = m.stamp_ns();
@@ -168,8 +167,7 @@ msg::StingerRequest to_msg(mission::StingerCommand command) {
 }
 
 sim::StingerCommand to_sim(msg::StingerRequest request) {
-  return request == msg::STINGER_LOWER ? sim::StingerCommand::kLower
-                                       : sim::StingerCommand::kRaise;
+  return request == msg::STINGER_LOWER ? sim::StingerCommand::kLower : sim::StingerCommand::kRaise;
 }
 
 msg::StingerPosition to_msg(sim::StingerState state) {

@@ -35,8 +35,7 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
   args.flag("--sync", o.sync,
             "synchronous simulation: reliable control readers, wait for the inputs of a tick");
   args.option("--rt-priority", o.rt_priority,
-              "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal",
-              "N");
+              "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal", "N");
   args.option("--startup-timeout", o.startup_timeout_s,
               "report an input that sends nothing for this long after startup [s]", "SECONDS");
 }
@@ -83,7 +82,8 @@ Service::Service(const std::string& name, const ServiceOptions& options)
   } else {
     clock_ = std::make_unique<dds::WallClock>();
   }
-  health_writer_ = std::make_unique<dds::Publisher<msg::Health>>(*participant_, dds::topics::kHealth);
+  health_writer_ =
+      std::make_unique<dds::Publisher<msg::Health>>(*participant_, dds::topics::kHealth);
   next_health_ = std::chrono::steady_clock::now();
 }
 
@@ -92,7 +92,8 @@ Service::~Service() {
   publish_health();
   // Give the reliable health sample a moment to reach the recorder.
   if (health_writer_) {
-    health_writer_->native()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200000000));
+    health_writer_->native()->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(0, 200000000));
   }
   health_writer_.reset();
   clock_.reset();

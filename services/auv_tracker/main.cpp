@@ -9,7 +9,6 @@
 #include "ingest/pose_change.hpp"
 #include "mission/auv_tracker.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -57,8 +56,9 @@ int run(const adapter::ServiceOptions& options) {
       ++published;
     }
     const bool stale = nav.stale();
-    service.set_health(stale || !was_valid ? (published ? msg::HEALTH_DEGRADED : msg::HEALTH_STARTING)
-                                           : msg::HEALTH_OK,
+    service.set_health(stale || !was_valid
+                           ? (published ? msg::HEALTH_DEGRADED : msg::HEALTH_STARTING)
+                           : msg::HEALTH_OK,
                        stale ? "nav/state stale: no auv/state out"
                              : (was_valid ? "tracking" : "no valid AUV fix"));
     service.set_counter("fixes", fix_count);
@@ -74,9 +74,10 @@ int run(const adapter::ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
-  usv::cli::ArgParser args("usv-auv-tracker",
-                      "sim/auv_fix (irregular AUV fixes) -> auv/state, one per nav/state sample, "
-                      "with fix age and pose-change flag.");
+  usv::cli::ArgParser args(
+      "usv-auv-tracker",
+      "sim/auv_fix (irregular AUV fixes) -> auv/state, one per nav/state sample, "
+      "with fix age and pose-change flag.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

@@ -9,7 +9,6 @@
 #include "adapter/service.hpp"
 #include "control/controller.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -17,8 +16,7 @@ int run(const adapter::ServiceOptions& options) {
   adapter::Service service("controller", options);
   const auto& config = service.config();
   const lockstep::ScenarioParams& sp = config.setup.scenario.params;
-  control::Controller controller(config.setup.preset, config.setup.controller_vessel,
-                                 sp.predictor);
+  control::Controller controller(config.setup.preset, config.setup.controller_vessel, sp.predictor);
 
   dds::Subscriber<msg::GuidanceReference> references(
       service.participant(), dds::topics::kGuidanceReference,
@@ -57,16 +55,15 @@ int run(const adapter::ServiceOptions& options) {
         n = nav_history.latest_until(t);
         if (!n) continue;
       }
-      const control::ControllerOutput out =
-          controller.step(reference, adapter::from_msg(*n), t);
+      const control::ControllerOutput out = controller.step(reference, adapter::from_msg(*n), t);
       msg::ThrustDemand d = adapter::to_msg(out.demand_pct, t, m.seq());
       demand_writer.publish(d);
       ++demands;
     }
     const bool stale = references.stale() || nav.stale();
-    service.set_health(stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
-                       stale ? "input stale: no demand out (the gateway goes to zero)"
-                             : "controlling");
+    service.set_health(
+        stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
+        stale ? "input stale: no demand out (the gateway goes to zero)" : "controlling");
     service.set_counter("demands", demands);
     service.set_counter("bad_references", bad_references);
     service.set_counter("nav_unpaired", unpaired);
@@ -80,9 +77,10 @@ int run(const adapter::ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
-  usv::cli::ArgParser args("usv-controller",
-                      "guidance/reference + nav/state -> control/thrust_demand (predictor, law "
-                      "of the phase, allocation within its bounds).");
+  usv::cli::ArgParser args(
+      "usv-controller",
+      "guidance/reference + nav/state -> control/thrust_demand (predictor, law "
+      "of the phase, allocation within its bounds).");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

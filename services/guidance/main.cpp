@@ -11,7 +11,6 @@
 #include "adapter/service.hpp"
 #include "mission/guidance_mission.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -31,9 +30,9 @@ int run(const adapter::ServiceOptions& options) {
                                           service.event_reader_options<msg::PlannedPath>());
   dds::Publisher<msg::MissionState> mission_writer(service.participant(),
                                                    dds::topics::kMissionState);
-  dds::Publisher<msg::StingerCommand> stinger_writer(
-      service.participant(), dds::topics::kStingerCommand,
-      service.sync() ? "event_writer_sync" : "");
+  dds::Publisher<msg::StingerCommand> stinger_writer(service.participant(),
+                                                     dds::topics::kStingerCommand,
+                                                     service.sync() ? "event_writer_sync" : "");
   dds::Publisher<msg::GuidanceReference> reference_writer(service.participant(),
                                                           dds::topics::kGuidanceReference);
   adapter::StampedHistory<msg::AuvState> auv_history;
@@ -165,9 +164,9 @@ int run(const adapter::ServiceOptions& options) {
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
   usv::cli::ArgParser args("usv-guidance",
-                      "Guidance and the mission state machine: nav/state + auv/state + "
-                      "stinger/state + plan/path -> guidance/reference, mission/state, "
-                      "stinger/command.");
+                           "Guidance and the mission state machine: nav/state + auv/state + "
+                           "stinger/state + plan/path -> guidance/reference, mission/state, "
+                           "stinger/command.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

@@ -15,7 +15,6 @@
 #include "adapter/service.hpp"
 #include "control/gateway.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -121,7 +120,10 @@ int run(const adapter::ServiceOptions& options) {
     msg::KeepAlive keep_alive;
     keep_alive.stamp_ns(now);
     keep_alive_writer.publish(keep_alive);
-    if (fresh.empty()) ++watchdog; else ++forwarded;
+    if (fresh.empty())
+      ++watchdog;
+    else
+      ++forwarded;
     last_publish_stamp = now;
     last_publish_wall = std::chrono::steady_clock::now();
 
@@ -145,9 +147,10 @@ int run(const adapter::ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
-  usv::cli::ArgParser args("usv-jet-gateway",
-                      "control/thrust_demand -> jet/thrust_demand + jet/keep_alive: saturation to "
-                      "the phase's bounds, zero demand when demands go stale.");
+  usv::cli::ArgParser args(
+      "usv-jet-gateway",
+      "control/thrust_demand -> jet/thrust_demand + jet/keep_alive: saturation to "
+      "the phase's bounds, zero demand when demands go stale.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

@@ -13,7 +13,6 @@
 #include "geodesy/geodesy.hpp"
 #include "ingest/position_gate.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -74,8 +73,9 @@ int run(const adapter::ServiceOptions& options) {
       state_writer.publish(s);
     }
     const bool stale = raw.stale();
-    service.set_health(stale ? msg::HEALTH_DEGRADED : (samples ? msg::HEALTH_OK : msg::HEALTH_STARTING),
-                       stale ? "sim/nav_raw stale: no nav/state out" : "ingesting");
+    service.set_health(
+        stale ? msg::HEALTH_DEGRADED : (samples ? msg::HEALTH_OK : msg::HEALTH_STARTING),
+        stale ? "sim/nav_raw stale: no nav/state out" : "ingesting");
     service.set_counter("nav_samples", samples);
     service.set_counter("jumps_rejected", rejected_jumps);
     service.set_counter("jump_reinits", reinits);
@@ -92,8 +92,8 @@ int run(const adapter::ServiceOptions& options) {
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
   usv::cli::ArgParser args("usv-nav-ingest",
-                      "sim/nav_raw (geodetic) -> nav/state (local NED, jump-gated, low-pass "
-                      "filtered sway and yaw rate), one per sample.");
+                           "sim/nav_raw (geodetic) -> nav/state (local NED, jump-gated, low-pass "
+                           "filtered sway and yaw rate), one per sample.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

@@ -10,7 +10,6 @@
 #include "adapter/service.hpp"
 #include "lockstep/initial.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -68,8 +67,7 @@ int run(const adapter::ServiceOptions& options) {
       planned_for_ns = t;
       const core::Pose2D usv{n->x_m(), n->y_m(), n->psi_rad()};
       const core::Pose2D nose{a->pose().x_m(), a->pose().y_m(), a->pose().psi_rad()};
-      const std::vector<core::Pose2D> path =
-          lockstep::zone_path(config.setup, usv, nose);
+      const std::vector<core::Pose2D> path = lockstep::zone_path(config.setup, usv, nose);
       msg::PlannedPath p;
       p.stamp_ns(t);
       p.plan_id(++plan_id);
@@ -104,8 +102,8 @@ int run(const adapter::ServiceOptions& options) {
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
   usv::cli::ArgParser args("usv-planner",
-                      "Plans the initial-phase path (figure 4.2 zones) when guidance enters "
-                      "TRANSIT; publishes plan/path.");
+                           "Plans the initial-phase path (figure 4.2 zones) when guidance enters "
+                           "TRANSIT; publishes plan/path.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

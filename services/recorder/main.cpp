@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "adapter/service.hpp"
 #include "dds/raw_type.hpp"
@@ -47,20 +47,20 @@ std::uint64_t stamp_of(const std::vector<std::uint8_t>& bytes) {
   std::int64_t stamp = 0;
   std::memcpy(&stamp, bytes.data() + 4, sizeof(stamp));
   const bool little_endian = bytes[1] == 1 || bytes[1] == 3;
-  if (!little_endian) stamp = static_cast<std::int64_t>(__builtin_bswap64(static_cast<std::uint64_t>(stamp)));
+  if (!little_endian)
+    stamp = static_cast<std::int64_t>(__builtin_bswap64(static_cast<std::uint64_t>(stamp)));
   return stamp < 0 ? 0 : static_cast<std::uint64_t>(stamp);
 }
 
 /// A reliable reader of raw CDR samples on one topic, written to the recording as they come.
 class RawTopicRecorder : public fdds::DataReaderListener {
  public:
-  RawTopicRecorder(dds::Participant& participant, const dds::TopicInfo& topic,
-                   Recording& recording, std::uint16_t channel)
+  RawTopicRecorder(dds::Participant& participant, const dds::TopicInfo& topic, Recording& recording,
+                   std::uint16_t channel)
       : participant_(participant), topic_(topic.name), recording_(recording), channel_(channel) {
     const bool keyed = topic.qos == dds::QosClass::kHealth;
     participant_.register_type_support(
-        topic.type_name,
-        fdds::TypeSupport(new dds::RawPayloadType(topic.type_name, 65536, keyed)));
+        topic.type_name, fdds::TypeSupport(new dds::RawPayloadType(topic.type_name, 65536, keyed)));
     auto* t = participant_.topic(topic.name, topic.type_name);
     const std::string profile = dds::recorder_reader_profile(topic.qos);
     participant_.require_reader_profile(profile);
@@ -79,7 +79,8 @@ class RawTopicRecorder : public fdds::DataReaderListener {
     std::lock_guard<std::mutex> lock(callback_mutex_);
     dds::RawSample sample;
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       mcap::Message m;
       m.channel_id = channel_;
@@ -141,8 +142,8 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
         recording.writer.write(m);
         ++recording.messages;
       };
-      health_reader = std::make_unique<dds::Subscriber<msg::Health>>(
-          service.participant(), topic.name, o.profile, o);
+      health_reader = std::make_unique<dds::Subscriber<msg::Health>>(service.participant(),
+                                                                     topic.name, o.profile, o);
       continue;
     }
     readers.push_back(
@@ -168,8 +169,8 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
   health_reader.reset();
   std::lock_guard<std::mutex> lock(recording.mutex);
   recording.writer.close();
-  std::string summary = "closed " + output + ": " + std::to_string(recording.messages) +
-                        " messages;";
+  std::string summary =
+      "closed " + output + ": " + std::to_string(recording.messages) + " messages;";
   for (const auto& [topic, count] : recording.counts) {
     summary += " " + topic + "=" + std::to_string(count);
   }
@@ -184,12 +185,13 @@ int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
   std::string output;
   usv::cli::ArgParser args("usv-recorder",
-                      "Records every topic of the stack into an MCAP file (CDR messages, IDL "
-                      "schemas), flushed each second.");
+                           "Records every topic of the stack into an MCAP file (CDR messages, IDL "
+                           "schemas), flushed each second.");
   usv::adapter::add_options(args, options);
   args.option("--output", output, "MCAP file to write", "FILE", /*required=*/true);
-  args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM (file closed), 1 cannot start, 2 bad "
-              "arguments.");
+  args.epilog(
+      "Exit codes: 0 stopped by SIGINT/SIGTERM (file closed), 1 cannot start, 2 bad "
+      "arguments.");
   args.parse_or_exit(argc, argv);
   return usv::adapter::run_service("usv-recorder", [&] { return usv::run(options, output); });
 }

@@ -18,7 +18,6 @@
 #include "lockstep/initial.hpp"
 #include "sim/simulator.hpp"
 
-
 namespace usv {
 namespace {
 
@@ -80,8 +79,7 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
   };
   log("seed " + std::to_string(seed) + ", USV " + std::to_string(initial.start_distance_m) +
       " m from the AUV; " +
-      (options.sync ? std::string("synchronous")
-                    : "time warp " + std::to_string(so.time_warp)));
+      (options.sync ? std::string("synchronous") : "time warp " + std::to_string(so.time_warp)));
   service.publish_health();
 
   // Startup: every service of the stack up (their health reports), then discovery settles.
@@ -246,7 +244,8 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       last_keep_alive_ns = std::max(last_keep_alive_ns, k.stamp_ns());
     }
     // The jets fall back to neutral without the keep-alive (as /hamjet/vehicle_keep_alive).
-    const bool neutral_now = last_keep_alive_ns < 0 || now - last_keep_alive_ns > keep_alive_timeout;
+    const bool neutral_now =
+        last_keep_alive_ns < 0 || now - last_keep_alive_ns > keep_alive_timeout;
     if (neutral_now != neutral) {
       log(neutral_now ? "no keep-alive: jets neutral" : "keep-alive present: jets follow demands");
       neutral = neutral_now;
@@ -261,7 +260,8 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
     simulator.step(neutral ? model::Vector3::Zero() : held_demand, held_command);
     held_demand = demand;
     held_command = command;
-    service.set_health(msg::HEALTH_OK, "t = " + std::to_string(core::to_seconds(simulator.now())) + " s");
+    service.set_health(msg::HEALTH_OK,
+                       "t = " + std::to_string(core::to_seconds(simulator.now())) + " s");
     service.set_counter("ticks", ticks);
     service.set_counter("chain_timeouts", chain_timeouts);
     service.set_counter("neutral_ticks", neutral_ticks);
@@ -283,9 +283,10 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
   usv::SimOptions so;
-  usv::cli::ArgParser args("usv-simulator",
-                      "The vessel, the AUV and the jets simulated (usv::sim::Simulator), speaking "
-                      "the vessel's topics; the stack's clock.");
+  usv::cli::ArgParser args(
+      "usv-simulator",
+      "The vessel, the AUV and the jets simulated (usv::sim::Simulator), speaking "
+      "the vessel's topics; the stack's clock.");
   usv::adapter::add_options(args, options);
   args.option("--seed", so.seed, "run seed (initial conditions and effects, as lockstep)", "S");
   args.option("--time-warp", so.time_warp,

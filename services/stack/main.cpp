@@ -63,9 +63,7 @@ std::string describe_status(int status) {
   return "status " + std::to_string(status);
 }
 
-void say(const std::string& text) {
-  std::cout << "[usv-stack] " << text << std::endl;
-}
+void say(const std::string& text) { std::cout << "[usv-stack] " << text << std::endl; }
 
 /// SIGTERM, wait up to `grace`, then SIGKILL.
 void stop_child(Child& c, std::chrono::milliseconds grace) {
@@ -144,7 +142,7 @@ int stack_main(int argc, char** argv) {
   const std::filesystem::path bin = std::filesystem::canonical("/proc/self/exe").parent_path();
 
   std::vector<std::string> common{"--scenario", scenario, "--domain", std::to_string(domain),
-                                  "--qos", qos, "--clock", "sim"};
+                                  "--qos",      qos,      "--clock",  "sim"};
   if (!preset.empty()) common.insert(common.end(), {"--preset", preset});
   if (!stack_config.empty()) common.insert(common.end(), {"--config", stack_config});
   if (sync) common.push_back("--sync");
@@ -245,7 +243,8 @@ int stack_main(int argc, char** argv) {
         break;
       }
       if (terminal && !died &&
-          (clock.now_ns() - terminal_at > 2 * core::kNsPerSecond || now_wall - terminal_wall > 10s)) {
+          (clock.now_ns() - terminal_at > 2 * core::kNsPerSecond ||
+           now_wall - terminal_wall > 10s)) {
         outcome = mission::phase_name(phase);
         exit_code = phase == mission::Phase::kRecovered ? 0 : 1;
         break;

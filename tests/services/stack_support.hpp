@@ -138,16 +138,14 @@ struct Recording {
 inline Recording read_recording(const std::string& path) {
   Recording r;
   std::map<std::uint16_t, std::string> topic_of;
-  r.summary = mcap::read(path, [&](const mcap::Message& m) {
-    r.messages[topic_of[m.channel_id]].push_back(m.data);
-  });
+  r.summary = mcap::read(
+      path, [&](const mcap::Message& m) { r.messages[topic_of[m.channel_id]].push_back(m.data); });
   // Channels come before their messages in the data section, but the callback runs during
   // the scan: re-read with the channel map complete.
   for (const auto& [id, channel] : r.summary.channels) topic_of[id] = channel.topic;
   r.messages.clear();
-  mcap::read(path, [&](const mcap::Message& m) {
-    r.messages[topic_of[m.channel_id]].push_back(m.data);
-  });
+  mcap::read(path,
+             [&](const mcap::Message& m) { r.messages[topic_of[m.channel_id]].push_back(m.data); });
   return r;
 }
 
@@ -155,10 +153,14 @@ inline Recording read_recording(const std::string& path) {
 inline std::vector<std::string> stack_command(const std::string& scenario,
                                               const std::vector<std::string>& extra) {
   std::vector<std::string> args{kBin + "usv-stack",
-                                "--scenario", kConfig + "scenarios/" + scenario + ".yaml",
-                                "--config", kConfig + "services/stack.yaml",
-                                "--qos", kConfig + "qos/usv_qos.xml",
-                                "--domain", std::to_string(dds::domain_id_for_this_process())};
+                                "--scenario",
+                                kConfig + "scenarios/" + scenario + ".yaml",
+                                "--config",
+                                kConfig + "services/stack.yaml",
+                                "--qos",
+                                kConfig + "qos/usv_qos.xml",
+                                "--domain",
+                                std::to_string(dds::domain_id_for_this_process())};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }

@@ -29,9 +29,8 @@ class GatewayTest : public ::testing::Test {
   GatewayTest()
       : domain_(dds::domain_id_for_this_process()),
         gateway_({kBin + "usv-jet-gateway", "--scenario", kConfig + "scenarios/calm.yaml",
-                  "--config", kConfig + "services/stack.yaml", "--qos",
-                  kConfig + "qos/usv_qos.xml", "--domain", std::to_string(domain_), "--clock",
-                  "wall"}),
+                  "--config", kConfig + "services/stack.yaml", "--qos", kConfig + "qos/usv_qos.xml",
+                  "--domain", std::to_string(domain_), "--clock", "wall"}),
         participant_({domain_, kConfig + "qos/usv_qos.xml", "usv_participant", "gateway_test"}),
         references_(participant_, dds::topics::kGuidanceReference),
         demands_(participant_, dds::topics::kControlThrustDemand) {
@@ -40,8 +39,8 @@ class GatewayTest : public ::testing::Test {
       std::lock_guard<std::mutex> lock(mutex_);
       outputs_.push_back({std::chrono::steady_clock::now(), d});
     };
-    jets_ = std::make_unique<dds::Subscriber<msg::ThrustDemand>>(
-        participant_, dds::topics::kJetThrustDemand, o);
+    jets_ = std::make_unique<dds::Subscriber<msg::ThrustDemand>>(participant_,
+                                                                 dds::topics::kJetThrustDemand, o);
     EXPECT_TRUE(gateway_.wait_for_output("TRIPPED: no demand since startup", 20s));
     EXPECT_TRUE(demands_.wait_for_readers(1, 10s));
   }
@@ -119,8 +118,8 @@ TEST_F(GatewayTest, SaturatesToThePhaseBoundsAndTripsWithin300msWhenDemandsStop)
   const double trip_s = std::chrono::duration<double>(*tripped_at - last_sent).count();
   std::printf("gateway at zero %.0f ms (wall) after the last demand\n", trip_s * 1000.0);
   EXPECT_LE(trip_s, 0.300);
-  EXPECT_TRUE(gateway_.wait_for_output("TRIPPED: control/thrust_demand missed its DDS deadline",
-                                       2s));
+  EXPECT_TRUE(
+      gateway_.wait_for_output("TRIPPED: control/thrust_demand missed its DDS deadline", 2s));
   // Fresh demands again: re-armed, and said so.
   send_for(500ms, 20.0, 0.0, 0.0);
   EXPECT_TRUE(gateway_.wait_for_output("RE-ARMED", 2s));

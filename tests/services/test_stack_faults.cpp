@@ -14,8 +14,8 @@ namespace {
 TEST(StackFaults, KilledControllerLeavesTheGatewayAtZeroWithin300ms) {
   const std::string record = std::string(USV_BINARY_DIR) + "/tests/kill-controller-" +
                              std::to_string(dds::domain_id_for_this_process()) + ".mcap";
-  Process stack(stack_command("calm", {"--time-warp", "2", "--seed", "2", "--rt-priority", "20",
-                                       "--record", record}));
+  Process stack(stack_command(
+      "calm", {"--time-warp", "2", "--seed", "2", "--rt-priority", "20", "--record", record}));
   ASSERT_TRUE(stack.wait_for_output("IDLE -> TRANSIT", 30s)) << stack.output();
   std::smatch match;
   const std::string started = stack.output();

@@ -16,13 +16,14 @@ namespace {
 TEST(StackRealTime, SixtySecondsAtTenHertzWithoutDeadlineMisses) {
   const std::string record = std::string(USV_BINARY_DIR) + "/tests/realtime-" +
                              std::to_string(dds::domain_id_for_this_process()) + ".mcap";
-  Process stack(stack_command("calm", {"--time-warp", "1", "--seed", "1", "--duration", "62", "--rt-priority", "20",
-                                       "--record", record}));
+  Process stack(stack_command("calm", {"--time-warp", "1", "--seed", "1", "--duration", "62",
+                                       "--rt-priority", "20", "--record", record}));
   const int code = stack.wait(100s);
   const std::string out = stack.output();
   ASSERT_EQ(code, 0) << out;
   std::smatch match;
-  ASSERT_TRUE(std::regex_search(out, match, std::regex("deadline misses:([^\\n]*)\\(total (\\d+)\\)")))
+  ASSERT_TRUE(
+      std::regex_search(out, match, std::regex("deadline misses:([^\\n]*)\\(total (\\d+)\\)")))
       << out;
   std::printf("deadline misses:%s(total %s)\n", match[1].str().c_str(), match[2].str().c_str());
   EXPECT_EQ(std::stoul(match[2]), 0u) << match[0];

@@ -28,8 +28,8 @@ TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
   const std::uint64_t seed = first_recovering_seed(setup, 1, 60);
   ASSERT_NE(seed, 0u) << "no seed in 1..60 recovers in lockstep with the current gains";
   const std::string record = recording_path("sync-normal");
-  Process stack(stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record",
-                                         record}));
+  Process stack(
+      stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record", record}));
   const int code = stack.wait(110s);
   const std::string out = stack.output();
   EXPECT_EQ(code, 0) << out.substr(out.size() > 4000 ? out.size() - 4000 : 0);
@@ -39,6 +39,19 @@ TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
   std::size_t checked = 0;
   EXPECT_EQ(demands_outside_bounds(recording, checked), "");
   EXPECT_GT(checked, 1000u);
+  // The reference MCAP reader (deploy/setup.sh installs it) reads the same file, indexes and
+  // CRCs included.
+  const std::string tools = std::string(USV_BINARY_DIR) + "/tools/node_modules";
+  if (::access((tools + "/@mcap/core/package.json").c_str(), R_OK) == 0) {
+    Process node({"/usr/bin/env", "NODE_PATH=" + tools, "node",
+                  std::string(USV_SOURCE_DIR) + "/tests/mcap/read_with_reference.js", record});
+    EXPECT_EQ(node.wait(60s), 0) << node.output();
+    EXPECT_NE(node.output().find("\"indexed\":true"), std::string::npos) << node.output();
+    EXPECT_NE(
+        node.output().find("\"messages\":" + std::to_string(recording.summary.message_count) + ","),
+        std::string::npos)
+        << node.output();
+  }
   // The simulator truly latched the AUV.
   bool latched = false;
   for (const auto& t : recording.all<msg::SimTruth>("sim/truth")) {
@@ -53,8 +66,8 @@ TEST(StackSync, SameSeedGivesTheLockstepMission) {
   std::vector<LockstepTick> ticks;
   const lockstep::RunResult reference = lockstep_run(setup, seed, ticks);
   const std::string record = recording_path("sync-vs-lockstep");
-  Process stack(stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record",
-                                         record}));
+  Process stack(
+      stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record", record}));
   const int code = stack.wait(110s);
   ASSERT_GE(code, 0) << "stack did not finish";
   const Recording recording = read_recording(record);
@@ -90,13 +103,13 @@ TEST(StackSync, SameSeedGivesTheLockstepMission) {
     if (it == by_tick.end()) continue;
     worst_m = std::max(worst_m, std::hypot(truth.usv_eta().x_m() - it->second->x_m,
                                            truth.usv_eta().y_m() - it->second->y_m));
-    worst_deg = std::max(
-        worst_deg, std::abs(core::rad2deg(core::ssa(core::deg2rad(it->second->psi_deg) -
-                                                    truth.usv_eta().psi_rad()))));
+    worst_deg =
+        std::max(worst_deg, std::abs(core::rad2deg(core::ssa(core::deg2rad(it->second->psi_deg) -
+                                                             truth.usv_eta().psi_rad()))));
     ++compared;
   }
-  std::printf("compared %zu ticks: worst position difference %.3g m, heading %.3g deg\n",
-              compared, worst_m, worst_deg);
+  std::printf("compared %zu ticks: worst position difference %.3g m, heading %.3g deg\n", compared,
+              worst_m, worst_deg);
   EXPECT_GT(compared, ticks.size() * 9 / 10);
   EXPECT_LT(worst_m, 1e-6);
   EXPECT_LT(worst_deg, 1e-5);
