@@ -32,7 +32,8 @@ InitialConditions draw_initial_conditions(const ScenarioParams& sp, std::uint64_
 }
 
 std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
-                                    const core::Pose2D& auv_nose) {
+                                    const core::Pose2D& auv_nose,
+                                    std::vector<core::Pose2D>* followed) {
   const ScenarioParams& sp = setup.scenario.params;
   planner::GeometryParams geometry = sp.planner_geometry;
   geometry.rv_distance_m = setup.preset.rv_distance_m;
@@ -42,7 +43,9 @@ std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& u
   auv.y_m -= geometry.auv_nose_offset_m * std::sin(auv_nose.psi_rad);
   if (setup.planner) {
     try {
-      return setup.planner->plan(usv, auv).key_waypoints;
+      planner::PlannedPath planned = setup.planner->plan(usv, auv);
+      if (followed != nullptr) *followed = planned.waypoints;
+      return planned.key_waypoints;
     } catch (const planner::PlanError&) {
       // An impossible request (cannot happen with a valid scenario): the zones below.
     }

@@ -31,8 +31,10 @@ InitialConditions draw_initial_conditions(const ScenarioParams& params, std::uin
 
 /// The initial-phase waypoints for a USV pose and the AUV nose pose: the OMPL planner's key
 /// waypoints when the setup has one (scenario ompl_planner), else the zones of figure 4.2
-/// (escape waypoints first); the last waypoint is the RV point.
+/// (escape waypoints first); the last waypoint is the RV point. With the OMPL planner,
+/// `followed` receives the dense path (what the replanning policy measures the USV against).
 std::vector<core::Pose2D> zone_path(const RunSetup& setup, const core::Pose2D& usv,
-                                    const core::Pose2D& auv_nose);
+                                    const core::Pose2D& auv_nose,
+                                    std::vector<core::Pose2D>* followed = nullptr);
 
 }  // namespace usv::lockstep

@@ -11,6 +11,7 @@
 #include "lockstep/initial.hpp"
 #include "mission/auv_tracker.hpp"
 #include "mission/guidance_mission.hpp"
+#include "planner/replan.hpp"
 #include "planner/turn_radius.hpp"
 #include "sim/simulator.hpp"
 
@@ -87,6 +88,9 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
   mission::GuidanceMission mission(sp.mission, setup.preset, setup.vessel.stinger);
   control::Controller controller(setup.preset, setup.controller_vessel, sp.predictor);
   control::JetGateway gateway;
+  planner::ReplanPolicy replan(setup.planner ? setup.planner->params().replan
+                                             : config::default_params<planner::ReplanParams>());
+  std::vector<core::Pose2D> followed;  // the planner's dense path, for the replan policy
 
   model::Vector3 pending_demand = model::Vector3::Zero();
   sim::StingerCommand pending_stinger = sim::StingerCommand::kNone;
@@ -112,7 +116,15 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
     const mission::MissionOutput out = mission.step(input);
     if (out.plan_requested && sp.zone_waypoints && input.auv.valid &&
         out.phase == mission::Phase::kTransit) {
-      mission.set_path(zone_path(setup, eta, input.auv.nose));
+      mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
+      replan.requested(nav.stamp_ns, input.auv.nose);
+    } else if (setup.planner && sp.zone_waypoints && input.auv.valid &&
+               out.phase == mission::Phase::kTransit &&
+               replan.decide(nav.stamp_ns, eta, input.auv.nose, followed).replan) {
+      // The AUV has drifted or turned, or the USV is far off the path: plan again from here
+      // (the planner service does this off the loop; in lockstep the clock waits).
+      mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
+      replan.requested(nav.stamp_ns, input.auv.nose);
     }
     const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
     gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);
