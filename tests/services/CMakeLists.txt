@@ -22,3 +22,5 @@ add_dependencies(test_stack_realtime usv-stack)
 usv_test(test_jet_gateway SOURCES test_jet_gateway.cpp DEPS usv_stack_test_support
          LABELS integration TIMEOUT 60)
 add_dependencies(test_jet_gateway usv-jet-gateway)
+
+usv_test(test_convert SOURCES test_convert.cpp DEPS usv_adapter)
