@@ -3,3 +3,6 @@
 usv_library(usv_adapter SOURCES stack_config.cpp convert.cpp service.cpp
             DEPS usv_dds usv_lockstep usv_ingest usv_geodesy usv_cli usv_config usv_core)
 target_include_directories(usv_adapter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Where the service parameters live when nothing else is said (--config, USV_STACK_CONFIG).
+target_compile_definitions(usv_adapter PRIVATE
+  USV_DEFAULT_STACK_CONFIG="${PROJECT_SOURCE_DIR}/config/services/stack.yaml")

@@ -22,12 +22,14 @@ std::chrono::nanoseconds seconds(double s) {
 void add_options(cli::ArgParser& args, ServiceOptions& o) {
   o.domain = dds::domain_id_from_env(0);
   o.qos = dds::default_qos_file();
+  o.stack_config = default_stack_config_file();
   args.option("--scenario", o.scenario, "scenario file (config/scenarios/<name>.yaml)", "FILE",
               /*required=*/true);
   args.option("--preset", o.preset, "gain preset name overriding the scenario's", "NAME");
-  args.option("--config", o.stack_config,
-              "service parameters (config/services/stack.yaml); default: declared defaults",
-              "FILE");
+  args.option(
+      "--config", o.stack_config,
+      "service parameters (default $USV_STACK_CONFIG or the tree's config/services/stack.yaml)",
+      "FILE");
   args.option("--domain", o.domain, "DDS domain id (default $USV_DDS_DOMAIN or 0)", "ID");
   args.option("--qos", o.qos, "Fast DDS XML QoS profiles (default $USV_QOS_FILE or the tree's)",
               "FILE");

@@ -1,5 +1,7 @@
 #include "adapter/stack_config.hpp"
 
+#include <cstdlib>
+
 #include "control/preset.hpp"
 #include "lockstep/scenario.hpp"
 
@@ -24,6 +26,12 @@ void declare(config::Schema& s, StackParams& p) {
   s.number("health_period_s", p.health_period_s, 1.0, {0.1, 60.0}, "s",
            "period of every service's health report");
   s.group("sync", p.sync, "synchronous simulation mode");
+}
+
+std::string default_stack_config_file() {
+  const char* env = std::getenv("USV_STACK_CONFIG");
+  if (env != nullptr && *env != '\0') return env;
+  return USV_DEFAULT_STACK_CONFIG;
 }
 
 StackConfig load_stack_config(const std::string& scenario_path, const std::string& preset,

@@ -41,6 +41,10 @@ struct StackConfig {
   std::string stack_path;
 };
 
+/// The service parameters to use when none are given: $USV_STACK_CONFIG if set, else the
+/// source tree's config/services/stack.yaml.
+std::string default_stack_config_file();
+
 /// Loads the scenario (with `preset` overriding its preset when non-empty) and the stack
 /// parameters (defaults when `stack_path` is empty). Throws config::ConfigError.
 StackConfig load_stack_config(const std::string& scenario_path, const std::string& preset,

@@ -87,7 +87,8 @@ void stop_child(Child& c, std::chrono::milliseconds grace) {
 }  // namespace
 
 int stack_main(int argc, char** argv) {
-  std::string scenario, record, preset, stack_config, qos = dds::default_qos_file();
+  std::string scenario, record, preset, stack_config = adapter::default_stack_config_file(),
+                                        qos = dds::default_qos_file();
   double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0;
   int seed = 1, domain = dds::domain_id_from_env(0), rt_priority = 0;
   bool sync = false, restart = false;
