@@ -1,20 +1,22 @@
 find_package(benchmark REQUIRED)
-# Benchmarks print figures; they are not tests. `cmake --build build --target bench` runs them.
+# Benchmarks print figures; they are not tests. `cmake --build build --target bench` builds and
+# runs every one of them.
 add_custom_target(bench)
 
-add_executable(bench_planner bench_planner.cpp)
-target_link_libraries(bench_planner PRIVATE usv_planner usv_model benchmark::benchmark usv_warnings)
-add_dependencies(bench bench_planner)
+# usv_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark executable in build/bin, run by
+# the `bench` target.
+function(usv_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark usv_warnings)
+  target_compile_definitions(${name} PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(run_${name} COMMAND ${name} DEPENDS ${name} VERBATIM)
+  add_dependencies(bench run_${name})
+endfunction()
 
-# Simulator steps per second (io and physics): bench_simulator.
-add_executable(bench_simulator bench_simulator.cpp)
-target_link_libraries(bench_simulator PRIVATE usv_sim benchmark::benchmark usv_warnings)
-target_compile_definitions(bench_simulator PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_custom_target(run_bench_simulator COMMAND bench_simulator DEPENDS bench_simulator VERBATIM)
-add_dependencies(bench run_bench_simulator)
-
+# Simulator steps per second (io and physics).
+usv_benchmark(bench_simulator SOURCES bench_simulator.cpp DEPS usv_sim)
 # DDS layer: validation, (de)serialisation and the cross-process loopback round trip.
-add_executable(bench_dds bench_dds.cpp)
-target_link_libraries(bench_dds PRIVATE usv_dds benchmark::benchmark usv_warnings)
-target_compile_definitions(bench_dds PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(bench bench_dds)
+usv_benchmark(bench_dds SOURCES bench_dds.cpp DEPS usv_dds)
+# Planning time percentiles of the initial-phase planner.
+usv_benchmark(bench_planner SOURCES bench_planner.cpp DEPS usv_planner usv_model)
