@@ -1,23 +1,23 @@
 #!/usr/bin/env bash
-# README command 1: install, build and run the main job.
+# README command 1: install, build and run the main job: a full simulated recovery through the
+# process stack. All eight services (nav ingest, AUV tracker, planner, guidance, controller,
+# jet gateway, simulator, recorder) start as separate processes on loopback DDS; the simulator
+# runs in synchronous mode (it steps as soon as the chain has answered), the normal scenario
+# (the thesis's normal operating conditions), seed 1. It prints each phase change and the
+# outcome, and leaves an MCAP recording of every topic.
 #
-#   deploy/run-mission.sh
+#   deploy/run-mission.sh [extra usv-stack arguments, e.g. --seed 7 or --scenario FILE]
 #
-# Until the process stack lands, the main job is the loopback DDS smoke pair: one process
-# publishes navigation state at 10 Hz with a 0.5 s pause, the other reports the deadline
-# misses and the recovery.
+# Exit code: usv-stack's (0 recovered, 1 mission failed, 3 a process died).
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="${USV_BUILD_DIR:-$repo_root/build}"
 case "${1:-}" in
-  -h|--help) sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
 esac
 "$repo_root/deploy/setup.sh" --build-dir "$build_dir"
 
-domain=$(( ($$ % 200) + 10 ))
-bin="$build_dir/bin"
-"$bin/usv-dds-smoke" --role sub --domain "$domain" --duration 20 --exit-after-recovery 5 &
-sub=$!
-"$bin/usv-dds-smoke" --role pub --domain "$domain" --duration 3 --pause-at 1 --pause 0.5
-wait "$sub"
-echo "[mission] smoke pair done: the receiver above reported the deadline misses and the recovery"
+mkdir -p "$repo_root/recordings"
+echo "[mission] starting the process stack (normal scenario, synchronous mode)"
+exec "$build_dir/bin/usv-stack" --scenario "$repo_root/config/scenarios/normal.yaml" --sync \
+  --seed 1 --record "$repo_root/recordings/mission-normal-seed1.mcap" "$@"
