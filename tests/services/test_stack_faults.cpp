@@ -1,6 +1,6 @@
-// The process stack under a fault: kill -9 of the controller mid-recovery. The recording must
-// show the gateway at zero demand within 300 ms (stack clock) of the last fresh demand, and
-// no demand outside the phase bounds reaching the simulator.
+// The process stack under a fault: kill -9 of the controller in the recovery run. The recording
+// must show the gateway at zero demand within 300 ms (stack clock) of the last fresh demand, and no
+// demand outside the phase bounds reaching the simulator.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -15,13 +15,15 @@ TEST(StackFaults, KilledControllerLeavesTheGatewayAtZeroWithin300ms) {
   const std::string record = std::string(USV_BINARY_DIR) + "/tests/kill-controller-" +
                              std::to_string(dds::domain_id_for_this_process()) + ".mcap";
   Process stack(stack_command(
-      "calm", {"--time-warp", "2", "--seed", "2", "--rt-priority", "20", "--record", record}));
-  ASSERT_TRUE(stack.wait_for_output("IDLE -> TRANSIT", 30s)) << stack.output();
+      "calm", {"--time-warp", "10", "--seed", "2", "--rt-priority", "20", "--record", record}));
+  // Kill the controller in the recovery run itself: the USV reversing at the AUV with the
+  // Stinger down, where thrust that no controller asked for does the most harm.
+  ASSERT_TRUE(stack.wait_for_output("-> RECOVERY_RUN", 90s)) << stack.output();
   std::smatch match;
   const std::string started = stack.output();
   ASSERT_TRUE(std::regex_search(started, match, std::regex("started controller \\(pid (\\d+)\\)")));
   const pid_t controller = static_cast<pid_t>(std::stol(match[1]));
-  std::this_thread::sleep_for(8s);  // about 16 s of simulated transit at time warp 2
+  std::this_thread::sleep_for(1500ms);  // about 15 s into the run at time warp 10
   ASSERT_EQ(::kill(controller, SIGKILL), 0);
   const int code = stack.wait(30s);
   const std::string out = stack.output();
