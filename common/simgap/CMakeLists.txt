@@ -1,0 +1,3 @@
+usv_library(usv_simgap
+  SOURCES log.cpp effects.cpp replay.cpp fit.cpp identify.cpp
+  DEPS usv_model usv_config usv_core Eigen3::Eigen)

@@ -1,0 +1,340 @@
+#include "simgap/identify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace usv::simgap {
+
+namespace {
+
+bool contains(const std::vector<EffectKind>& kinds, EffectKind kind) {
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+// Starting grids for the candidates whose chi-square is not close to quadratic from the
+// neutral value (a delay or lag shifts every transient; inertia scales them).
+std::vector<std::vector<double>> start_grid(EffectKind kind) {
+  std::vector<std::vector<double>> grid;
+  switch (kind) {
+    case EffectKind::kActuatorDelay:
+      for (double d : {0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2})
+        grid.push_back({d});
+      break;
+    case EffectKind::kActuatorLag:
+      for (double t : {0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.2, 3.0, 4.5, 7.0})
+        grid.push_back({t});
+      break;
+    case EffectKind::kInertiaMismatch:
+      for (double iz : {0.5, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, 3.0})
+        for (double m : {0.7, 1.0, 1.4}) grid.push_back({iz, m});
+      break;
+    default:
+      break;
+  }
+  return grid;
+}
+
+}  // namespace
+
+Identifier::Identifier(const ReplayEngine& engine, const IdentifyOptions& options)
+    : engine_(engine), options_(options) {
+  const Log& log = engine_.log();
+  const std::size_t n = log.size();
+  all_.assign(n, 1);
+  all_[0] = 0;  // the first sample is the initial condition
+  train_ = all_;
+  holdout_.assign(n, 0);
+  const double block = std::max(options_.holdout_block_s, 5.0 * log.period_s);
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto index = static_cast<long>(std::floor((log.t_s[k] - log.t_s[0]) / block));
+    if (index % 2 == 1) {
+      train_[k] = 0;
+      holdout_[k] = 1;
+    }
+  }
+  residual_count_ = 3 * static_cast<std::size_t>(std::count(all_.begin(), all_.end(), 1));
+}
+
+void Identifier::residuals(const EffectSet& effects, const std::vector<char>& mask,
+                           std::vector<double>& out) const {
+  ReplayOptions replay;
+  replay.step_s = options_.step_s;
+  replay.anchor_pose = true;
+  thread_local ReplayResult result;
+  engine_.run(effects, replay, result);
+  const Log& log = engine_.log();
+  out.clear();
+  const Vector3 inverse_std = options_.noise_std.cwiseInverse();
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    if (!mask[k]) continue;
+    const Vector3 e = (log.nu[k] - result.measurement[k]).cwiseProduct(inverse_std);
+    out.push_back(e.x());
+    out.push_back(e.y());
+    out.push_back(e.z());
+  }
+}
+
+double Identifier::chi2(const EffectSet& effects, const std::vector<char>& mask) const {
+  std::vector<double> r;
+  residuals(effects, mask, r);
+  return sum_of_squares(r);
+}
+
+double Identifier::bic(double chi2_value, int parameters) const {
+  return chi2_value + parameters * std::log(static_cast<double>(residual_count_));
+}
+
+Identifier::SetFit Identifier::fit(const std::vector<EffectKind>& kinds, const EffectSet& start,
+                                   const std::vector<char>& mask) const {
+  FitProblem problem;
+  std::vector<double> p0;
+  std::vector<std::size_t> sizes;
+  for (EffectKind kind : kinds) {
+    const Candidate& c = candidate(kind);
+    const auto values = get_internal(start, kind);
+    p0.insert(p0.end(), values.begin(), values.end());
+    problem.lower.insert(problem.lower.end(), c.lower.begin(), c.lower.end());
+    problem.upper.insert(problem.upper.end(), c.upper.begin(), c.upper.end());
+    for (double s : c.scale) problem.step.push_back(0.1 * s);
+    sizes.push_back(values.size());
+  }
+  auto unpack = [&kinds, &sizes, &start](const std::vector<double>& p) {
+    EffectSet e = start;
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      std::vector<double> slice(p.begin() + static_cast<long>(offset),
+                                p.begin() + static_cast<long>(offset + sizes[i]));
+      set_internal(e, kinds[i], slice);
+      offset += sizes[i];
+    }
+    return e;
+  };
+  problem.residuals = [&](const std::vector<double>& p, std::vector<double>& r) {
+    residuals(unpack(p), mask, r);
+  };
+  SetFit out;
+  if (p0.empty()) {
+    out.effects = start;
+    out.chi2 = chi2(start, mask);
+    return out;
+  }
+  FitOptions fit_options;
+  fit_options.max_iterations = 25;
+  const FitResult result = levenberg_marquardt(problem, p0, fit_options);
+  out.effects = unpack(result.params);
+  out.chi2 = result.chi2;
+  out.parameter_count = static_cast<int>(p0.size());
+  out.covariance = result.covariance;
+  return out;
+}
+
+Identifier::SetFit Identifier::fit_candidate(const std::vector<EffectKind>& chosen, EffectKind kind,
+                                             const EffectSet& current,
+                                             const std::vector<char>& mask) const {
+  std::vector<EffectKind> kinds = chosen;
+  kinds.push_back(kind);
+  std::vector<EffectSet> starts;
+  EffectSet start = current;
+  const auto grid = start_grid(kind);
+  if (!grid.empty()) {
+    double best = chi2(current, mask);
+    for (const auto& point : grid) {
+      EffectSet trial = current;
+      set_internal(trial, kind, point);
+      const double value = chi2(trial, mask);
+      if (value < best) {
+        best = value;
+        start = trial;
+      }
+    }
+  }
+  starts.push_back(start);
+  if (kind == EffectKind::kStingerAsymmetry) {
+    // Two variants (section 2.3.1 shows it submerged; a skewed mounting may also act raised).
+    EffectSet both = start;
+    both.asymmetry_when_raised = true;
+    starts.push_back(both);
+  }
+  SetFit best;
+  bool have = false;
+  for (const EffectSet& s : starts) {
+    SetFit f = fit(kinds, s, mask);
+    if (!have || f.chi2 < best.chi2) {
+      best = f;
+      have = true;
+    }
+  }
+  return best;
+}
+
+Identification Identifier::run() {
+  Identification out;
+  out.residual_count = residual_count_;
+  const EffectSet base;
+  out.chi2_base = chi2(base, all_);
+  std::vector<EffectKind> chosen;
+  EffectSet current = base;
+  double chi2_current = out.chi2_base;
+  int parameters = 0;
+  // Materiality: an effect must explain a real share of what is left unexplained; a
+  // fraction of the excess over the noise floor, never less than the noise floor's own
+  // spread (sqrt(2N)), so that a small mis-modelling left over by a right effect is not
+  // soaked up by a spurious second one.
+  const double floor_spread = std::sqrt(2.0 * static_cast<double>(residual_count_));
+  auto material = [&](double delta_chi2, double chi2_now) {
+    const double excess =
+        std::max(chi2_now - static_cast<double>(residual_count_), 3.0 * floor_spread);
+    return delta_chi2 >= 0.2 * excess;
+  };
+  std::vector<double> chosen_round_bic;
+
+  while (static_cast<int>(chosen.size()) < options_.max_effects) {
+    SelectionRound round;
+    for (EffectKind kind : options_.library) {
+      if (contains(chosen, kind)) continue;
+      CandidateTrial trial;
+      trial.kind = kind;
+      const SetFit f = fit_candidate(chosen, kind, current, all_);
+      trial.effects = f.effects;
+      trial.delta_bic = bic(chi2_current, parameters) - bic(f.chi2, f.parameter_count);
+      round.trials.push_back(trial);
+    }
+    std::vector<std::size_t> order(round.trials.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&round](std::size_t a, std::size_t b) {
+      return round.trials[a].delta_bic > round.trials[b].delta_bic;
+    });
+    for (std::size_t index : order) {
+      CandidateTrial& trial = round.trials[index];
+      const int extra = static_cast<int>(candidate(trial.kind).neutral.size());
+      const double delta_chi2 =
+          trial.delta_bic + extra * std::log(static_cast<double>(residual_count_));
+      if (trial.delta_bic <= options_.bic_threshold || !material(delta_chi2, chi2_current)) break;
+      // Held-out check: refit the set plus this candidate on the training blocks only and
+      // score the held-out blocks against the current set.
+      std::vector<EffectKind> kinds = chosen;
+      kinds.push_back(trial.kind);
+      const SetFit trained = fit(kinds, trial.effects, train_);
+      trial.delta_chi2_holdout = chi2(current, holdout_) - chi2(trained.effects, holdout_);
+      if (trial.delta_chi2_holdout <= 0.0) {
+        out.notes.push_back(candidate(trial.kind).name +
+                            " rejected: it does not improve the held-out blocks");
+        continue;
+      }
+      round.chosen = static_cast<int>(index);
+      break;
+    }
+    out.rounds.push_back(round);
+    if (round.chosen < 0) break;
+    const CandidateTrial& winner = round.trials[static_cast<std::size_t>(round.chosen)];
+    chosen.push_back(winner.kind);
+    current = winner.effects;
+    parameters += static_cast<int>(candidate(winner.kind).neutral.size());
+    chi2_current = chi2(current, all_);
+    chosen_round_bic.push_back(winner.delta_bic);
+  }
+
+  // Backward check: every chosen effect must still pay for itself with the others refitted.
+  std::vector<double> removal_bic(chosen.size(), 0.0);
+  for (bool changed = true; changed && !chosen.empty();) {
+    changed = false;
+    const SetFit full = fit(chosen, current, all_);
+    current = full.effects;
+    const double bic_full = bic(full.chi2, full.parameter_count);
+    removal_bic.assign(chosen.size(), 0.0);
+    std::size_t weakest = 0;
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      std::vector<EffectKind> rest = chosen;
+      rest.erase(rest.begin() + static_cast<long>(i));
+      EffectSet without = current;
+      clear_effect(without, chosen[i]);
+      const SetFit reduced = fit(rest, without, all_);
+      removal_bic[i] = bic(reduced.chi2, reduced.parameter_count) - bic_full;
+      if (removal_bic[i] < removal_bic[weakest]) weakest = i;
+    }
+    if (chosen.size() > 1 && removal_bic[weakest] <= options_.bic_threshold) {
+      out.notes.push_back(candidate(chosen[weakest]).name +
+                          " dropped by the backward check (removing it costs only " +
+                          std::to_string(removal_bic[weakest]) + " BIC)");
+      clear_effect(current, chosen[weakest]);
+      chosen.erase(chosen.begin() + static_cast<long>(weakest));
+      changed = true;
+    }
+  }
+
+  // Final fit with covariance for the confidence intervals.
+  SetFit final_fit = fit(chosen, current, all_);
+  current = final_fit.effects;
+  out.fitted = current;
+  out.chi2_fitted = chosen.empty() ? out.chi2_base : final_fit.chi2;
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const std::size_t size = candidate(chosen[i]).neutral.size();
+    std::vector<std::vector<double>> cov(size, std::vector<double>(size, 0.0));
+    for (std::size_t a = 0; a < size; ++a)
+      for (std::size_t b = 0; b < size; ++b)
+        if (offset + a < final_fit.covariance.size())
+          cov[a][b] = final_fit.covariance[offset + a][offset + b];
+    offset += size;
+    FoundEffect found;
+    found.kind = chosen[i];
+    found.params = public_params(current, chosen[i], cov);
+    found.delta_bic = chosen.size() == 1
+                          ? bic(out.chi2_base, 0) - bic(final_fit.chi2, final_fit.parameter_count)
+                          : removal_bic[i];
+    out.effects.push_back(found);
+  }
+
+  // Separability: a candidate that, swapped in for a chosen effect, explains the data within
+  // the margin cannot be told apart from it on this log.
+  const double bic_final = bic(out.chi2_fitted, final_fit.parameter_count);
+  std::vector<FoundEffect> alternatives;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    for (EffectKind kind : options_.library) {
+      if (contains(chosen, kind)) continue;
+      // Screen with the round in which the chosen effect entered.
+      bool close = false;
+      for (const SelectionRound& round : out.rounds) {
+        if (round.chosen < 0) continue;
+        const CandidateTrial& winner = round.trials[static_cast<std::size_t>(round.chosen)];
+        if (winner.kind != chosen[i]) continue;
+        for (const CandidateTrial& t : round.trials)
+          if (t.kind == kind &&
+              t.delta_bic >= winner.delta_bic - 3.0 * options_.separability_margin)
+            close = true;
+      }
+      if (!close) continue;
+      std::vector<EffectKind> swapped = chosen;
+      swapped[i] = kind;
+      EffectSet start = current;
+      clear_effect(start, chosen[i]);
+      std::vector<EffectKind> rest = chosen;
+      rest.erase(rest.begin() + static_cast<long>(i));
+      const SetFit alt = fit_candidate(rest, kind, start, all_);
+      const double bic_alt = bic(alt.chi2, alt.parameter_count);
+      if (bic_alt - bic_final < options_.separability_margin) {
+        std::ostringstream note;
+        note << candidate(chosen[i]).name << " <-> " << candidate(kind).name << " (BIC "
+             << bic_alt - bic_final << " apart)";
+        out.alternatives.push_back(note.str());
+        FoundEffect found;
+        found.kind = kind;
+        found.params = public_params(alt.effects, kind, {});
+        found.delta_bic = bic(out.chi2_base, 0) - bic_alt;
+        alternatives.push_back(found);
+      }
+    }
+  }
+  if (chosen.empty()) {
+    out.verdict = "no_missing_effect";
+  } else if (!alternatives.empty()) {
+    out.verdict = "not_separable";
+    for (auto& a : alternatives) out.effects.push_back(a);
+  } else {
+    out.verdict = "effects_found";
+  }
+  return out;
+}
+
+}  // namespace usv::simgap
