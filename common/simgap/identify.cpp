@@ -171,7 +171,7 @@ Identifier::SetFit Identifier::fit_candidate(const std::vector<EffectKind>& chos
 Identification Identifier::run() {
   Identification out;
   out.residual_count = residual_count_;
-  const EffectSet base;
+  const EffectSet base = options_.base;
   out.chi2_base = chi2(base, all_);
   std::vector<EffectKind> chosen;
   EffectSet current = base;

@@ -33,6 +33,9 @@ struct IdentifyOptions {
                                   EffectKind::kStingerAsymmetry, EffectKind::kInertiaMismatch,
                                   EffectKind::kVelocityBias};
   double step_s = 0.01;
+  /// The model's effects as given (e.g. an effects file under test); candidates are added
+  /// on top of them.
+  EffectSet base;
 };
 
 /// One candidate tried in one greedy round.

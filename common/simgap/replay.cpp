@@ -94,6 +94,10 @@ void ReplayEngine::run(const EffectSet& e, const ReplayOptions& options, ReplayR
       const double c = std::cos(eta.z());
       const double s = std::sin(eta.z());
       force += world_force_body(e, c, s);
+      if (!options.extra_force_ned.empty()) {
+        const Vector3& w = options.extra_force_ned[k];
+        force += Vector3(c * w.x() + s * w.y(), -s * w.x() + c * w.y(), w.z());
+      }
       nu_r += dt * hydro.acceleration(nu_r, force);
       // Semi-implicit Euler: the pose moves with the updated velocity.
       eta.x() += dt * (c * nu_r.x() - s * nu_r.y() + current_ned.x());

@@ -32,6 +32,9 @@ struct ReplayOptions {
   bool anchor_pose = false;
   /// Re-initialise pose and velocity from the log every this many samples (0: never).
   int reinit_every = 0;
+  /// Optional extra force in NED [X N, Y N, N N m] per sample, held over the period (the
+  /// generator's waves, eq. 3.7 rotates it into BODY); empty: none.
+  std::vector<Vector3> extra_force_ned;
 };
 
 struct ReplayResult {
