@@ -16,7 +16,7 @@ inline const std::array<const char*, 3> kDemandNames{"tau_x", "tau_y", "tau_n"};
 
 struct AnalysisOptions {
   Vector3 noise_std{0.01, 0.01, 0.002};  // table 3.1: the known floor
-  int k_step = 10;                       // re-initialise every k samples (1 s at 10 Hz)
+  int k_step = 30;                       // re-initialise every k samples (3 s at 10 Hz)
   double window_s = 30.0;                // localisation windows
   double flag_sigma = 4.0;               // a window is flagged when chi2/n exceeds
                                          // 1 + flag_sigma sqrt(2/n)

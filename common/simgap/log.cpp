@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <zlib.h>
+
 #include "core/angles.hpp"
 
 namespace usv::simgap {
@@ -135,11 +137,18 @@ Log parse_log_csv(const std::string& text, const std::string& source) {
 }
 
 Log read_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_log_csv(text.str(), path);
+  // zlib reads plain files as they are and gzip files decompressed (tests keep logs as .gz).
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (file == nullptr) throw LogError(path + ": cannot open the file");
+  std::string text;
+  char buffer[1 << 16];
+  int got = 0;
+  while ((got = gzread(file, buffer, sizeof buffer)) > 0)
+    text.append(buffer, static_cast<std::size_t>(got));
+  const bool failed = got < 0;
+  gzclose(file);
+  if (failed) throw LogError(path + ": read error (corrupt gzip data?)");
+  return parse_log_csv(text, path);
 }
 
 void write_log(const std::string& path, const Log& log) {

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   bool fit_base = false;
   bool no_report = false;
   bool quiet = false;
-  int k_step = 10;
+  int k_step = 30;
   double bic_threshold = 10.0;
   double separability_margin = 10.0;
   int max_effects = 3;

@@ -1,0 +1,135 @@
+#pragma once
+// Blind cases for the sim-vs-measured workflow: a log is generated with hidden effects drawn at
+// random from the library (kind, magnitude, direction, seed; singles and pairs), the workflow
+// runs without being told, and the outcome is scored against the hidden truth.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/angles.hpp"
+#include "core/random.hpp"
+#include "simgap/generator.hpp"
+#include "simgap/identify.hpp"
+
+namespace usv::simgap::blind {
+
+inline const std::string kVesselFile =
+    std::string(USV_SOURCE_DIR) + "/config/vessel/odin_stinger.yaml";
+
+/// The deterministic candidates a blind case may hide.
+inline const std::vector<EffectKind> kHideable{
+    EffectKind::kActuatorDelay, EffectKind::kActuatorLag,      EffectKind::kWorldForce,
+    EffectKind::kCurrent,       EffectKind::kStingerAsymmetry, EffectKind::kInertiaMismatch,
+    EffectKind::kVelocityBias};
+
+struct Case {
+  std::uint64_t seed = 0;
+  std::vector<EffectKind> hidden;  // empty: null case
+  double duration_s = 360.0;
+};
+
+struct Outcome {
+  std::string truth;      // "none", "world_force", "actuator_delay+world_force"
+  std::string named;      // what the workflow answered ("no_missing_effect", "not_separable:..")
+  bool right = false;     // the hidden set named exactly (or no_missing_effect for a null)
+  bool params_ok = true;  // every hidden parameter within tolerance (when named right)
+  std::string param_detail;
+  double gap_ratio = 0.0;  // anchored-residual RMS excess after / before (see below)
+};
+
+inline std::string join(std::vector<EffectKind> kinds) {
+  std::sort(kinds.begin(), kinds.end());
+  std::string s;
+  for (EffectKind k : kinds) s += (s.empty() ? "" : "+") + candidate(k).name;
+  return s.empty() ? "none" : s;
+}
+
+/// Tolerances of the issue: delay within 0.1 s, directions within 10 deg, others within 10 %.
+/// Magnitudes within 10 % of the hidden value; a bias component within 10 % of the largest
+/// bias of its kind (a small component of a vector is judged against the vector's size).
+inline bool params_within(EffectKind kind, const EffectSet& truth, const EffectSet& fit,
+                          std::string& detail) {
+  const PublicParams t = public_params(truth, kind, {});
+  const PublicParams f = public_params(fit, kind, {});
+  bool ok = true;
+  for (std::size_t i = 0; i < t.names.size(); ++i) {
+    const std::string& name = t.names[i];
+    double error = std::abs(f.values[i] - t.values[i]);
+    double tolerance = 0.1 * std::abs(t.values[i]);
+    if (name == "delay_s") tolerance = 0.1;
+    if (name == "direction_deg") {
+      error = std::abs(core::rad2deg(core::ssa(core::deg2rad(f.values[i] - t.values[i]))));
+      tolerance = 10.0;
+    }
+    if (kind == EffectKind::kVelocityBias) {
+      const double scale = name == "r" ? std::abs(truth.velocity_bias.z())
+                                       : std::max(std::abs(truth.velocity_bias.x()),
+                                                  std::abs(truth.velocity_bias.y()));
+      tolerance = 0.1 * scale;
+    }
+    if (error > tolerance) {
+      ok = false;
+      detail +=
+          " " + name + " " + std::to_string(f.values[i]) + " vs " + std::to_string(t.values[i]);
+    }
+  }
+  return ok;
+}
+
+inline Outcome run_case(const model::VesselParams& vessel, const Case& c) {
+  GeneratorOptions generator;
+  generator.duration_s = c.duration_s;
+  core::RandomStream random(c.seed, 77);
+  const Log schedule = demand_schedule(generator, random);
+  EffectSet truth;
+  for (EffectKind kind : c.hidden) draw_effect(truth, kind, random);
+  const Log log = simulate_log(vessel, schedule, truth, generator, random);
+
+  const ReplayEngine engine(vessel, log);
+  Identifier identifier(engine, IdentifyOptions{});
+  const Identification id = identifier.run();
+
+  Outcome out;
+  out.truth = join(c.hidden);
+  std::vector<EffectKind> named;
+  for (const auto& e : id.effects) named.push_back(e.kind);
+  out.named = id.verdict == "effects_found"   ? join(named)
+              : id.verdict == "not_separable" ? "not_separable:" + join(named)
+                                              : id.verdict;
+  out.right = c.hidden.empty() ? id.verdict == "no_missing_effect"
+                               : (id.verdict == "effects_found" && join(named) == out.truth);
+  if (out.right) {
+    for (EffectKind kind : c.hidden)
+      out.params_ok = params_within(kind, truth, id.fitted, out.param_detail) && out.params_ok;
+  }
+  // Gap ratio on the output-error residual, noise floor removed: sqrt(chi2 - N) after over
+  // before (1 when nothing was explained, 0 at the noise floor).
+  const double n = static_cast<double>(id.residual_count);
+  out.gap_ratio =
+      id.chi2_base > n ? std::sqrt(std::max(0.0, id.chi2_fitted - n) / (id.chi2_base - n)) : 0.0;
+  return out;
+}
+
+/// Case i of a campaign: nulls, singles cycling through the library, pairs of distinct kinds.
+inline Case make_case(std::uint64_t campaign_seed, int index, int nulls, int singles,
+                      double duration_s) {
+  Case c;
+  c.seed = campaign_seed * 1000 + static_cast<std::uint64_t>(index);
+  c.duration_s = duration_s;
+  if (index < nulls) return c;
+  if (index < nulls + singles) {
+    c.hidden = {kHideable[static_cast<std::size_t>(index - nulls) % kHideable.size()]};
+    return c;
+  }
+  core::RandomStream pick(c.seed, 5);
+  const auto a = static_cast<std::size_t>(pick.uniform(0.0, 7.0)) % 7;
+  auto b = static_cast<std::size_t>(pick.uniform(0.0, 6.0)) % 6;
+  if (b >= a) ++b;
+  c.hidden = {kHideable[a], kHideable[b]};
+  return c;
+}
+
+}  // namespace usv::simgap::blind

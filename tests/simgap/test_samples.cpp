@@ -1,0 +1,136 @@
+// The three sample logs give the answers of their keys, through the library and through the
+// command-line tool (files written, JSON verdict, re-run gap).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "simgap/identify.hpp"
+#include "simgap/output.hpp"
+
+using namespace usv::simgap;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kSource = USV_SOURCE_DIR;
+const std::string kVesselFile = kSource + "/config/vessel/odin_stinger.yaml";
+const std::string kTool = std::string(USV_BINARY_DIR) + "/bin/usv-sim-gap";
+
+Identification identify_sample(const std::string& name) {
+  const auto vessel = usv::model::load_vessel(kVesselFile);
+  const ReplayEngine engine(vessel, read_log(kSource + "/tests/data/" + name));
+  Identifier identifier(engine, IdentifyOptions{});
+  return identifier.run();
+}
+
+double param(const FoundEffect& e, const std::string& name) {
+  for (std::size_t i = 0; i < e.params.names.size(); ++i)
+    if (e.params.names[i] == name) return e.params.values[i];
+  ADD_FAILURE() << "no parameter " << name;
+  return NAN;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_tool(const std::string& arguments, const std::string& out_dir) {
+  fs::create_directories(out_dir);
+  const std::string command =
+      kTool + " " + arguments + " > " + out_dir + "/stdout.txt 2> " + out_dir + "/stderr.txt";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+}  // namespace
+
+TEST(Samples, DelaySampleNamesTheDelayWithin100ms) {
+  const Identification id = identify_sample("ex1_delay.csv.gz");
+  EXPECT_EQ(id.verdict, "effects_found");
+  ASSERT_EQ(id.effects.size(), 1u);
+  EXPECT_EQ(candidate(id.effects[0].kind).name, "actuator_delay");
+  EXPECT_NEAR(param(id.effects[0], "delay_s"), 0.5, 0.1);
+}
+
+TEST(Samples, WorldForceSampleNamesForceAndDirection) {
+  const Identification id = identify_sample("ex2_world_force.csv.gz");
+  EXPECT_EQ(id.verdict, "effects_found");
+  ASSERT_EQ(id.effects.size(), 1u);
+  EXPECT_EQ(candidate(id.effects[0].kind).name, "world_force");
+  EXPECT_NEAR(param(id.effects[0], "force_N"), 150.0, 15.0);
+  EXPECT_NEAR(param(id.effects[0], "direction_deg"), 60.0, 10.0);
+}
+
+TEST(Samples, NullSampleHasNoMissingEffect) {
+  const Identification id = identify_sample("ex3_null.csv.gz");
+  EXPECT_EQ(id.verdict, "no_missing_effect");
+  EXPECT_TRUE(id.effects.empty());
+}
+
+TEST(Tool, WorldForceSampleWritesVerdictModelEffectsAndReport) {
+  const std::string out = std::string(USV_BINARY_DIR) + "/simgap_tool_ex2";
+  fs::remove_all(out);
+  ASSERT_EQ(run_tool("--model " + kVesselFile + " --log " + kSource +
+                         "/tests/data/ex2_world_force.csv.gz --out " + out + " --json " + out +
+                         "/verdict.json",
+                     out),
+            0)
+      << read(out + "/stderr.txt");
+  const std::string json = read(out + "/verdict.json");
+  EXPECT_NE(json.find("\"verdict\": \"effects_found\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\": \"world_force\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"model_out\": \"" + out + "/model_out.yaml\""), std::string::npos);
+  // The written files load: the vessel file as a vessel, the effects file as effects.
+  EXPECT_NO_THROW(usv::model::load_vessel(out + "/model_out.yaml"));
+  const EffectSet effects = load_effects_file(out + "/effects_out.yaml");
+  EXPECT_NEAR(std::hypot(effects.world_force_north_N, effects.world_force_east_N), 150.0, 15.0);
+  EXPECT_TRUE(fs::exists(out + "/report.html"));
+  EXPECT_TRUE(fs::exists(out + "/figures/residual_u.png"));
+  // Progress lines on stderr.
+  EXPECT_NE(read(out + "/stderr.txt").find("[6/6] done"), std::string::npos);
+}
+
+TEST(Tool, GapShrinksToLessThanHalfOnTheDelaySample) {
+  const std::string out = std::string(USV_BINARY_DIR) + "/simgap_tool_ex1";
+  fs::remove_all(out);
+  ASSERT_EQ(run_tool("--model " + kVesselFile + " --log " + kSource +
+                         "/tests/data/ex1_delay.csv.gz --out " + out + " --no-report --quiet",
+                     out),
+            0);
+  const std::string json = read(out + "/verdict.json");
+  auto number_after = [&json](const std::string& block, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ", json.find("\"" + block + "\""));
+    return std::stod(json.substr(at + key.size() + 4));
+  };
+  for (const char* key : {"u", "r", "pos_m"})
+    EXPECT_LE(number_after("gap_after", key), 0.5 * number_after("gap_before", key)) << key;
+}
+
+TEST(Tool, BadLogNamesLineAndColumnAndExitsOne) {
+  const std::string out = std::string(USV_BINARY_DIR) + "/simgap_tool_bad";
+  fs::create_directories(out);
+  {
+    std::ofstream bad(out + "/bad.csv");
+    bad << "t,x,y,psi,u,v,r,tau_x,tau_y,tau_n,stinger\n";
+    for (int k = 0; k < 30; ++k)
+      bad << 0.1 * k << ",0,0,0,0,0,0,0,0," << (k == 7 ? "abc" : "0") << ",0\n";
+  }
+  EXPECT_EQ(run_tool("--model " + kVesselFile + " --log " + out + "/bad.csv --out " + out, out), 1);
+  const std::string error = read(out + "/stderr.txt");
+  EXPECT_NE(error.find("bad.csv:9: column 'tau_n': not a number: 'abc'"), std::string::npos)
+      << error;
+}
+
+TEST(Tool, HelpListsTheOptionsAndMissingArgumentsExitTwo) {
+  const std::string out = std::string(USV_BINARY_DIR) + "/simgap_tool_help";
+  EXPECT_EQ(run_tool("--help", out), 0);
+  const std::string help = read(out + "/stdout.txt");
+  for (const char* option : {"--model", "--log", "--out", "--json", "--fit-base"})
+    EXPECT_NE(help.find(option), std::string::npos) << option;
+  EXPECT_EQ(run_tool("--model " + kVesselFile, out), 2);
+}
