@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "sim/effects.hpp"
 #include "simgap/replay.hpp"
 
 namespace usv::simgap {
@@ -56,26 +57,20 @@ Log simulate_log(const model::VesselParams& vessel, const Log& schedule, const E
   ReplayOptions replay;
   replay.step_s = o.step_s;
   if (effects.wave_gain > 0.0) {
-    // Eq. 3.5 per DOF, h(s) = K s / (s^2 + 2 lambda w s + w^2), driven by unit white noise,
-    // integrated at the sample period (exact enough: w T = 0.14).
-    const std::size_t n = log.size();
-    replay.extra_force_ned.assign(n, Vector3::Zero());
-    const double w = effects.wave_natural_frequency;
-    const double lambda = effects.wave_damping;
-    const double dt = o.period_s;
-    const int sub = 10;
-    const double h = dt / sub;
-    for (int dof = 0; dof < 3; ++dof) {
-      double x1 = 0.0;  // state of the second-order filter: y = K x2, x1' = x2,
-      double x2 = 0.0;  // x2' = -w^2 x1 - 2 lambda w x2 + white
-      for (std::size_t k = 0; k < n; ++k) {
-        for (int i = 0; i < sub; ++i) {
-          const double white = random.normal() / std::sqrt(h);
-          x2 += h * (-w * w * x1 - 2.0 * lambda * w * x2 + white);
-          x1 += h * x2;
-        }
-        replay.extra_force_ned[k][dof] = effects.wave_gain * x2;
-      }
+    // Waves from the simulator's own implementation of eq. 3.5-3.7 (sim::WaveForce, table
+    // 3.2 form), stepped at the physics step and averaged over each sample period.
+    sim::WaveParams waves;
+    waves.enabled = true;
+    waves.gain.assign(3, effects.wave_gain);
+    waves.damping.assign(3, effects.wave_damping);
+    waves.natural_frequency.assign(3, effects.wave_natural_frequency);
+    const int sub = std::max(1, static_cast<int>(std::lround(o.period_s / o.step_s)));
+    sim::WaveForce force(waves, o.period_s / sub,
+                         static_cast<std::uint64_t>(random.uniform() * 4294967296.0));
+    replay.extra_force_ned.assign(log.size(), Vector3::Zero());
+    for (auto& sample : replay.extra_force_ned) {
+      for (int i = 0; i < sub; ++i) sample += force.step();
+      sample /= sub;
     }
   }
   // Replay from rest with a noise-free "log" to get the truth.
@@ -126,9 +121,10 @@ void draw_effect(EffectSet& e, EffectKind kind, core::RandomStream& random) {
                                 magnitude(random, 0.002, 0.01));
       break;
     case EffectKind::kWaves:
-      e.wave_gain = random.uniform(300.0, 1000.0);
-      e.wave_natural_frequency = 1.4;
-      e.wave_damping = 0.1;
+      // Around table 3.2 (K_w 1000, lambda 0.1, omega_n 1.4), not at it.
+      e.wave_gain = random.uniform(300.0, 1200.0);
+      e.wave_natural_frequency = random.uniform(1.0, 2.0);
+      e.wave_damping = random.uniform(0.06, 0.2);
       break;
   }
 }

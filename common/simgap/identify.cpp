@@ -65,6 +65,22 @@ void Identifier::residuals(const EffectSet& effects, const std::vector<char>& ma
   engine_.run(effects, replay, result);
   const Log& log = engine_.log();
   out.clear();
+  if (wave_model_) {
+    // Innovations of the wave-plus-noise filter over the whole series, then the mask.
+    thread_local std::array<std::vector<double>, 3> series;
+    thread_local std::array<std::vector<double>, 3> white;
+    for (int j = 0; j < 3; ++j) {
+      series[j].resize(log.size() - 1);
+      for (std::size_t k = 1; k < log.size(); ++k)
+        series[j][k - 1] = log.nu[k][j] - result.measurement[k][j];
+      wave_filters_[static_cast<std::size_t>(j)].whiten(series[j], white[j]);
+    }
+    for (std::size_t k = 1; k < log.size(); ++k) {
+      if (!mask[k]) continue;
+      for (int j = 0; j < 3; ++j) out.push_back(white[j][k - 1]);
+    }
+    return;
+  }
   const Vector3 inverse_std = options_.noise_std.cwiseInverse();
   for (std::size_t k = 0; k < log.size(); ++k) {
     if (!mask[k]) continue;
@@ -74,6 +90,130 @@ void Identifier::residuals(const EffectSet& effects, const std::vector<char>& ma
     out.push_back(e.z());
   }
 }
+
+WaveChannel Identifier::wave_channel(int j, double omega, double lambda, double gain) const {
+  // Hull inertia and low-speed time constant per state, weighted by the time spent in each
+  // Stinger state (the drift responds through them).
+  const Log& log = engine_.log();
+  const double submerged =
+      static_cast<double>(std::count(log.stinger.begin(), log.stinger.end(), 1)) /
+      static_cast<double>(std::max<std::size_t>(1, log.size()));
+  const auto& r = engine_.vessel().raised;
+  const auto& s = engine_.vessel().submerged;
+  auto mix = [submerged](double a, double b) { return (1.0 - submerged) * a + submerged * b; };
+  const double inertia[3] = {mix(r.m, s.m), mix(r.m, s.m), mix(r.I_z, s.I_z)};
+  const double damping[3] = {-mix(r.X_u, s.X_u), -mix(r.Y_v, s.Y_v), -mix(r.N_r, s.N_r)};
+  WaveChannel channel;
+  channel.natural_frequency_rad_s = omega;
+  channel.damping = lambda;
+  channel.velocity_gain = gain;
+  channel.drift_intensity = options_.wave_drift_intensity[j];
+  channel.inertia = inertia[j];
+  channel.time_constant_s = inertia[j] / std::max(damping[j], 1e-6);
+  channel.noise_std = options_.noise_std[j];
+  return channel;
+}
+
+void Identifier::use_wave_model(const WaveDetection* waves) {
+  wave_model_ = waves != nullptr && waves->detected;
+  if (!wave_model_) return;
+  const Log& log = engine_.log();
+  for (int j = 0; j < 3; ++j) {
+    wave_filters_[static_cast<std::size_t>(j)] = WaveInnovationFilter(
+        wave_channel(j, waves->natural_frequency_rad_s, waves->damping, waves->velocity_gain[j]),
+        log.period_s, log.size() - 1);
+  }
+}
+
+void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& residual) const {
+  // Maximum likelihood on a grid around the periodogram's estimate: the innovations'
+  // -2 ln L = sum nu^2 / S + sum ln S per state; omega and lambda shared, G per state.
+  const Log& log = engine_.log();
+  std::array<std::vector<double>, 3> series;
+  for (int j = 0; j < 3; ++j)
+    for (const auto& e : residual) series[static_cast<std::size_t>(j)].push_back(e[j]);
+  double best_total = 1e300;
+  WaveDetection best = waves;
+  std::vector<double> white;
+  const double w0 = waves.natural_frequency_rad_s;
+  for (double omega : {w0 - 0.04, w0 - 0.02, w0, w0 + 0.02, w0 + 0.04}) {
+    for (double lambda : {0.03, 0.05, 0.07, 0.1, 0.14, 0.2, 0.3}) {
+      double total = 0.0;
+      Vector3 gains = Vector3::Zero();
+      for (int j = 0; j < 3; ++j) {
+        // The periodogram's gain scales with sqrt(lambda) for a given peak height.
+        const double g0 = waves.velocity_gain[j] * std::sqrt(lambda / waves.damping);
+        double best_j = 1e300;
+        for (double scale : {0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 2.0}) {
+          const WaveInnovationFilter filter(wave_channel(j, omega, lambda, g0 * scale),
+                                            log.period_s, residual.size());
+          filter.whiten(series[static_cast<std::size_t>(j)], white);
+          const double value = sum_of_squares(white) + filter.log_det_ratio();
+          if (value < best_j) {
+            best_j = value;
+            gains[j] = g0 * scale;
+          }
+        }
+        total += best_j;
+      }
+      if (total < best_total) {
+        best_total = total;
+        best.natural_frequency_rad_s = omega;
+        best.damping = lambda;
+        best.velocity_gain = gains;
+      }
+    }
+  }
+  // Local refinement of omega and lambda around the grid's best (the grid is coarse).
+  for (int pass = 0; pass < 2; ++pass) {
+    const WaveDetection centre = best;
+    for (double dw : {-0.01, 0.0, 0.01}) {
+      for (double scale_lambda : {0.8, 0.9, 1.0, 1.12, 1.25}) {
+        if (dw == 0.0 && scale_lambda == 1.0) continue;
+        const double omega = centre.natural_frequency_rad_s + dw * (pass ? 0.5 : 1.0);
+        const double lambda = centre.damping * (pass ? std::sqrt(scale_lambda) : scale_lambda);
+        double total = 0.0;
+        Vector3 gains = Vector3::Zero();
+        for (int j = 0; j < 3; ++j) {
+          const double g0 = centre.velocity_gain[j] * std::sqrt(lambda / centre.damping);
+          double best_j = 1e300;
+          for (double scale : {0.9, 0.95, 1.0, 1.05, 1.1}) {
+            const WaveInnovationFilter filter(wave_channel(j, omega, lambda, g0 * scale),
+                                              log.period_s, residual.size());
+            filter.whiten(series[static_cast<std::size_t>(j)], white);
+            const double value = sum_of_squares(white) + filter.log_det_ratio();
+            if (value < best_j) {
+              best_j = value;
+              gains[j] = g0 * scale;
+            }
+          }
+          total += best_j;
+        }
+        if (total < best_total) {
+          best_total = total;
+          best.natural_frequency_rad_s = omega;
+          best.damping = lambda;
+          best.velocity_gain = gains;
+        }
+      }
+    }
+  }
+  waves = best;
+}
+
+namespace {
+std::vector<Vector3> anchored_residual(const ReplayEngine& engine, const EffectSet& effects,
+                                       double step_s) {
+  ReplayOptions replay;
+  replay.step_s = step_s;
+  replay.anchor_pose = true;
+  const ReplayResult r = engine.run(effects, replay);
+  std::vector<Vector3> out;
+  for (std::size_t k = 1; k < engine.log().size(); ++k)
+    out.push_back(engine.log().nu[k] - r.measurement[k]);
+  return out;
+}
+}  // namespace
 
 double Identifier::chi2(const EffectSet& effects, const std::vector<char>& mask) const {
   std::vector<double> r;
@@ -172,6 +312,21 @@ Identification Identifier::run() {
   Identification out;
   out.residual_count = residual_count_;
   const EffectSet base = options_.base;
+  use_wave_model(nullptr);
+  const double chi2_white = chi2(base, all_);
+  double wave_log_det = 0.0;  // sum of ln(S / sigma^2) over the residuals, wave model
+  auto detect = [&](const EffectSet& effects) {
+    const std::vector<Vector3> residual = anchored_residual(engine_, effects, options_.step_s);
+    out.waves = detect_waves(residual, options_.noise_std, engine_.log().period_s);
+    if (out.waves.detected && options_.detect_waves) refine_waves(out.waves, residual);
+    use_wave_model(options_.detect_waves ? &out.waves : nullptr);
+    wave_log_det = 0.0;
+    if (wave_model_) {
+      for (int j = 0; j < 3; ++j)
+        wave_log_det += wave_filters_[static_cast<std::size_t>(j)].log_det_ratio();
+    }
+  };
+  detect(base);
   out.chi2_base = chi2(base, all_);
   std::vector<EffectKind> chosen;
   EffectSet current = base;
@@ -235,6 +390,10 @@ Identification Identifier::run() {
     chosen_round_bic.push_back(winner.delta_bic);
   }
 
+  // With waves, re-estimate their model from the residual of the chosen effects (the first
+  // estimate also saw what those effects left).
+  if (wave_model_ && !chosen.empty()) detect(current);
+
   // Backward check: every chosen effect must still pay for itself with the others refitted.
   std::vector<double> removal_bic(chosen.size(), 0.0);
   for (bool changed = true; changed && !chosen.empty();) {
@@ -260,6 +419,38 @@ Identification Identifier::run() {
       clear_effect(current, chosen[weakest]);
       chosen.erase(chosen.begin() + static_cast<long>(weakest));
       changed = true;
+    }
+  }
+
+  // The wave drift (eq. 3.6) is a slowly varying force in NED: over a log it wanders like a
+  // world force of the size of its excursion, and the two cannot be told apart. With waves
+  // found, a world force within the drift's expected excursion (3 sqrt(q T) for the
+  // simulator's drift intensity) is attributed to the drift.
+  if (wave_model_ && contains(chosen, EffectKind::kWorldForce)) {
+    const double bound =
+        3.0 * std::sqrt(options_.wave_drift_reference_N2_s * engine_.log().duration_s());
+    const double force = std::hypot(current.world_force_north_N, current.world_force_east_N);
+    if (force < bound) {
+      out.notes.push_back("world_force of " + std::to_string(force) +
+                          " N attributed to the wave drift (within its expected excursion of " +
+                          std::to_string(bound) + " N)");
+      clear_effect(current, EffectKind::kWorldForce);
+      chosen.erase(std::find(chosen.begin(), chosen.end(), EffectKind::kWorldForce));
+      removal_bic.assign(chosen.size(), 0.0);
+      if (chosen.size() > 1) {
+        // The others' evidence, recomputed without the world force.
+        const SetFit full = fit(chosen, current, all_);
+        current = full.effects;
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+          std::vector<EffectKind> rest = chosen;
+          rest.erase(rest.begin() + static_cast<long>(i));
+          EffectSet without = current;
+          clear_effect(without, chosen[i]);
+          const SetFit reduced = fit(rest, without, all_);
+          removal_bic[i] =
+              bic(reduced.chi2, reduced.parameter_count) - bic(full.chi2, full.parameter_count);
+        }
+      }
     }
   }
 
@@ -326,7 +517,38 @@ Identification Identifier::run() {
       }
     }
   }
-  if (chosen.empty()) {
+  if (wave_model_) {
+    // Waves: the wave-plus-noise likelihood against white noise alone, on the fitted effects.
+    const bool keep = wave_model_;
+    use_wave_model(nullptr);
+    const double white = chi2(current, all_);
+    use_wave_model(keep ? &out.waves : nullptr);
+    FoundEffect found;
+    found.kind = EffectKind::kWaves;
+    const WaveDetection& w = out.waves;
+    const double mass = engine_.vessel().raised.m;
+    const double gain = 0.5 * (wave_force_gain(w.velocity_gain.x(), mass) +
+                               wave_force_gain(w.velocity_gain.y(), mass));
+    out.fitted.wave_gain = gain;
+    out.fitted.wave_natural_frequency = w.natural_frequency_rad_s;
+    out.fitted.wave_damping = w.damping;
+    // Intervals: the frequency to the periodogram's resolution and half the peak's half-width,
+    // the gain and damping from the spread of the per-state estimates (rough).
+    const double spread = std::abs(wave_force_gain(w.velocity_gain.x(), mass) -
+                                   wave_force_gain(w.velocity_gain.y(), mass));
+    found.params.names = {"gain", "natural_frequency_rad_s", "damping"};
+    found.params.values = {gain, w.natural_frequency_rad_s, w.damping};
+    const double half_width = w.damping * w.natural_frequency_rad_s;
+    found.params.ci_low = {std::max(0.0, gain - 2.0 * spread),
+                           w.natural_frequency_rad_s - half_width, 0.5 * w.damping};
+    found.params.ci_high = {gain + 2.0 * spread, w.natural_frequency_rad_s + half_width,
+                            2.0 * w.damping};
+    found.delta_bic = white - (out.chi2_fitted + wave_log_det) -
+                      3.0 * std::log(static_cast<double>(residual_count_));
+    out.effects.push_back(found);
+    (void)chi2_white;
+  }
+  if (chosen.empty() && !wave_model_) {
     out.verdict = "no_missing_effect";
   } else if (!alternatives.empty()) {
     out.verdict = "not_separable";

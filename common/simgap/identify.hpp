@@ -13,12 +13,14 @@
 // score the odd ones); each chosen effect is then checked backwards (removing it must cost
 // more than the threshold). When another candidate explains the data within a margin of a
 // chosen one, the log cannot tell them apart: the verdict is not_separable, naming both.
+#include <array>
 #include <string>
 #include <vector>
 
 #include "simgap/effects.hpp"
 #include "simgap/fit.hpp"
 #include "simgap/replay.hpp"
+#include "simgap/waves.hpp"
 
 namespace usv::simgap {
 
@@ -33,6 +35,15 @@ struct IdentifyOptions {
                                   EffectKind::kStingerAsymmetry, EffectKind::kInertiaMismatch,
                                   EffectKind::kVelocityBias};
   double step_s = 0.01;
+  /// Look for waves (a narrow-band peak in the residual) and, when found, judge the
+  /// deterministic candidates by the innovations of the wave-plus-noise Kalman filter.
+  bool detect_waves = true;
+  /// Intensity of the wave drift's white noise (eq. 3.6) assumed in the wave model (the
+  /// thesis gives none): ten times the simulator's choice, so that a drift of a few tens of
+  /// N over a test day is not taken for a world force [N^2/s, N^2/s, N^2 m^2/s].
+  Vector3 wave_drift_intensity{5.0, 5.0, 0.2};
+  /// The drift intensity a world force is compared against (the simulator's) [N^2/s].
+  double wave_drift_reference_N2_s = 0.5;
   /// The model's effects as given (e.g. an effects file under test); candidates are added
   /// on top of them.
   EffectSet base;
@@ -67,6 +78,7 @@ struct Identification {
   std::size_t residual_count = 0;
   std::vector<SelectionRound> rounds;
   std::vector<std::string> notes;  // backward-check and separability decisions, for the report
+  WaveDetection waves;             // the wave peak test (detected or not)
 };
 
 class Identifier {
@@ -94,11 +106,15 @@ class Identifier {
   const std::vector<char>& all_samples() const { return all_; }
   const std::vector<char>& training_samples() const { return train_; }
   const std::vector<char>& holdout_samples() const { return holdout_; }
+  /// Switch the wave-plus-noise whitening on (from a detection) or off (nullptr).
+  void use_wave_model(const WaveDetection* waves);
 
  private:
   SetFit fit_candidate(const std::vector<EffectKind>& chosen, EffectKind candidate,
                        const EffectSet& current, const std::vector<char>& mask) const;
   double bic(double chi2_value, int parameters) const;
+  WaveChannel wave_channel(int state, double omega, double lambda, double gain) const;
+  void refine_waves(WaveDetection& waves, const std::vector<Vector3>& residual) const;
 
   const ReplayEngine& engine_;
   IdentifyOptions options_;
@@ -106,6 +122,8 @@ class Identifier {
   std::vector<char> train_;
   std::vector<char> holdout_;
   std::size_t residual_count_ = 0;
+  bool wave_model_ = false;
+  std::array<WaveInnovationFilter, 3> wave_filters_;
 };
 
 }  // namespace usv::simgap

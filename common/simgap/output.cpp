@@ -50,6 +50,14 @@ void declare(config::Schema& s, EffectsFileParams& p) {
     g.numbers("bias_std", p.bias_std, {0.0, 0.0, 0.0}, 3, {0.0, 10.0}, "per sqrt(s)",
               "sigma_b per velocity");
   });
+  s.group("waves", "eq. 3.5-3.7, table 3.2", [&](config::Schema& g) {
+    g.flag("enabled", p.waves_enabled, false, "switch the effect on");
+    g.numbers("gain", p.wave_gain, {1000.0, 1000.0, 1000.0}, 3, {0.0, 1e6}, "N, N, N m",
+              "K_w per DOF (unit-variance w_1 at a 0.1 s step)");
+    g.numbers("damping", p.wave_damping, {0.1, 0.1, 0.1}, 3, {0.0, 10.0}, "-", "lambda per DOF");
+    g.numbers("natural_frequency", p.wave_natural_frequency, {1.4, 1.4, 1.4}, 3, {0.0, 100.0},
+              "rad/s", "omega_n per DOF");
+  });
 }
 
 namespace {
@@ -90,6 +98,14 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
       << "\n  v: " << number(e.velocity_bias.y()) << "\n  r: " << number(e.velocity_bias.z())
       << "\n";
   }
+  if (e.wave_gain > 0.0) {
+    const std::string g = number(e.wave_gain);
+    const std::string l = number(e.wave_damping);
+    const std::string w = number(e.wave_natural_frequency);
+    y << "waves:\n  enabled: true\n  gain: [" << g << ", " << g << ", " << g << "]\n  damping: ["
+      << l << ", " << l << ", " << l << "]\n  natural_frequency: [" << w << ", " << w << ", " << w
+      << "]\n";
+  }
   y << "measurement_noise:\n  enabled: true\n  white_std: [" << number(noise_std.x()) << ", "
     << number(noise_std.y()) << ", " << number(noise_std.z()) << "]\n";
   return y.str();
@@ -110,6 +126,11 @@ EffectSet effects_from_file(const EffectsFileParams& p) {
     e.current_east_ms = p.current_speed_ms * std::sin(a);
   }
   if (p.bias_enabled) e.velocity_bias = Vector3(p.bias_u, p.bias_v, p.bias_r);
+  if (p.waves_enabled) {
+    e.wave_gain = p.wave_gain[0];
+    e.wave_damping = p.wave_damping[0];
+    e.wave_natural_frequency = p.wave_natural_frequency[0];
+  }
   return e;
 }
 

@@ -37,6 +37,10 @@ struct EffectsFileParams {
   bool noise_enabled = true;
   std::vector<double> white_std{0.01, 0.01, 0.002};
   std::vector<double> bias_std{0.0, 0.0, 0.0};
+  bool waves_enabled = false;
+  std::vector<double> wave_gain{1000.0, 1000.0, 1000.0};
+  std::vector<double> wave_damping{0.1, 0.1, 0.1};
+  std::vector<double> wave_natural_frequency{1.4, 1.4, 1.4};
 };
 void declare(config::Schema& schema, EffectsFileParams& params);
 

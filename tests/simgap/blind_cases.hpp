@@ -11,6 +11,7 @@
 
 #include "core/angles.hpp"
 #include "core/random.hpp"
+#include "simgap/analysis.hpp"
 #include "simgap/generator.hpp"
 #include "simgap/identify.hpp"
 
@@ -37,7 +38,8 @@ struct Outcome {
   bool right = false;     // the hidden set named exactly (or no_missing_effect for a null)
   bool params_ok = true;  // every hidden parameter within tolerance (when named right)
   std::string param_detail;
-  double gap_ratio = 0.0;  // anchored-residual RMS excess after / before (see below)
+  double gap_ratio = 0.0;     // anchored-residual RMS excess after / before (see below)
+  bool deterministic = true;  // no waves hidden (a random effect cannot be replayed away)
 };
 
 inline std::string join(std::vector<EffectKind> kinds) {
@@ -79,6 +81,27 @@ inline bool params_within(EffectKind kind, const EffectSet& truth, const EffectS
   return ok;
 }
 
+/// The gap (RMS of the open-loop residual) after over before: the velocities with
+/// the noise floor of table 3.1 taken out, and the position when it was off by over 1 m;
+/// the larger of the two ratios.
+inline double gap_ratio(const model::VesselParams& vessel, const Log& log,
+                        const EffectSet& fitted) {
+  const ReplayEngine engine(vessel, log);
+  const Gap before = analyse(engine, EffectSet{}).gap;
+  const Gap after = analyse(engine, fitted).gap;
+  const double floor[3] = {0.01, 0.01, 0.002};
+  const double b[3] = {before.u, before.v, before.r};
+  const double a[3] = {after.u, after.v, after.r};
+  double excess_before = 0.0, excess_after = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    excess_before += std::max(0.0, b[j] * b[j] - floor[j] * floor[j]) / (floor[j] * floor[j]);
+    excess_after += std::max(0.0, a[j] * a[j] - floor[j] * floor[j]) / (floor[j] * floor[j]);
+  }
+  double ratio = excess_before > 0.0 ? std::sqrt(excess_after / excess_before) : 0.0;
+  if (before.pos_m > 1.0) ratio = std::max(ratio, after.pos_m / before.pos_m);
+  return ratio;
+}
+
 inline Outcome run_case(const model::VesselParams& vessel, const Case& c) {
   GeneratorOptions generator;
   generator.duration_s = c.duration_s;
@@ -105,11 +128,9 @@ inline Outcome run_case(const model::VesselParams& vessel, const Case& c) {
     for (EffectKind kind : c.hidden)
       out.params_ok = params_within(kind, truth, id.fitted, out.param_detail) && out.params_ok;
   }
-  // Gap ratio on the output-error residual, noise floor removed: sqrt(chi2 - N) after over
-  // before (1 when nothing was explained, 0 at the noise floor).
-  const double n = static_cast<double>(id.residual_count);
-  out.gap_ratio =
-      id.chi2_base > n ? std::sqrt(std::max(0.0, id.chi2_fitted - n) / (id.chi2_base - n)) : 0.0;
+  out.deterministic =
+      std::find(c.hidden.begin(), c.hidden.end(), EffectKind::kWaves) == c.hidden.end();
+  out.gap_ratio = gap_ratio(vessel, log, id.fitted);
   return out;
 }
 
@@ -125,8 +146,10 @@ inline Case make_case(std::uint64_t campaign_seed, int index, int nulls, int sin
     return c;
   }
   core::RandomStream pick(c.seed, 5);
-  const auto a = static_cast<std::size_t>(pick.uniform(0.0, 7.0)) % 7;
-  auto b = static_cast<std::size_t>(pick.uniform(0.0, 6.0)) % 6;
+  const std::size_t kinds = kHideable.size();
+  const auto a = static_cast<std::size_t>(pick.uniform(0.0, static_cast<double>(kinds))) % kinds;
+  auto b =
+      static_cast<std::size_t>(pick.uniform(0.0, static_cast<double>(kinds - 1))) % (kinds - 1);
   if (b >= a) ++b;
   c.hidden = {kHideable[a], kHideable[b]};
   return c;

@@ -1,0 +1,183 @@
+#include "simgap/waves.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace usv::simgap {
+
+namespace {
+// Periodogram |sum x_k e^{-i w k T}|^2 / N at one frequency (Goertzel recursion).
+double periodogram(const std::vector<double>& x, double omega, double period_s) {
+  const double w = omega * period_s;
+  const double coefficient = 2.0 * std::cos(w);
+  double s1 = 0.0, s2 = 0.0;
+  for (double value : x) {
+    const double s0 = value + coefficient * s1 - s2;
+    s2 = s1;
+    s1 = s0;
+  }
+  const double power = s1 * s1 + s2 * s2 - coefficient * s1 * s2;
+  return power / static_cast<double>(x.size());
+}
+}  // namespace
+
+WaveDetection detect_waves(const std::vector<Vector3>& residual, const Vector3& noise_std,
+                           double period_s, const WaveDetectOptions& o) {
+  WaveDetection d;
+  const std::size_t n = residual.size();
+  if (n < 200) return d;
+  std::array<std::vector<double>, 3> series;
+  for (int j = 0; j < 3; ++j) {
+    series[j].resize(n);
+    double mean = 0.0;
+    for (std::size_t k = 0; k < n; ++k) mean += residual[k][j];
+    mean /= static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) series[j][k] = (residual[k][j] - mean) / noise_std[j];
+  }
+  std::array<std::vector<double>, 3> power;
+  for (double w = o.min_frequency_rad_s; w <= o.max_frequency_rad_s + 1e-9;
+       w += o.frequency_step_rad_s) {
+    d.frequency_rad_s.push_back(w);
+    for (int j = 0; j < 3; ++j) power[j].push_back(periodogram(series[j], w, period_s));
+  }
+  const std::size_t m = d.frequency_rad_s.size();
+  auto smooth = [&](const std::vector<double>& p) {
+    std::vector<double> out(m, 0.0);
+    const int half = o.smoothing_bins / 2;
+    for (std::size_t i = 0; i < m; ++i) {
+      double s = 0.0;
+      int count = 0;
+      for (int k = -half; k <= half; ++k) {
+        const long index = static_cast<long>(i) + k;
+        if (index < 0 || index >= static_cast<long>(m)) continue;
+        s += p[static_cast<std::size_t>(index)];
+        ++count;
+      }
+      out[i] = s / count;
+    }
+    return out;
+  };
+  std::array<std::vector<double>, 3> smoothed;
+  for (int j = 0; j < 3; ++j) smoothed[j] = smooth(power[j]);
+  d.mean_power.assign(m, 0.0);
+  for (std::size_t i = 0; i < m; ++i)
+    d.mean_power[i] = (smoothed[0][i] + smoothed[1][i] + smoothed[2][i]) / 3.0;
+  const auto peak_it = std::max_element(d.mean_power.begin(), d.mean_power.end());
+  const std::size_t peak = static_cast<std::size_t>(peak_it - d.mean_power.begin());
+  const double omega = d.frequency_rad_s[peak];
+  auto power_at = [&](double w) {
+    if (w <= d.frequency_rad_s.front()) {
+      // Below the grid: compute directly (mean of the three states, smoothed by neighbours).
+      double s = 0.0;
+      for (int j = 0; j < 3; ++j)
+        for (int k = -2; k <= 2; ++k)
+          s += periodogram(series[j], w + k * o.frequency_step_rad_s, period_s);
+      return s / 15.0;
+    }
+    const auto index = static_cast<std::size_t>(
+        std::min<double>(static_cast<double>(m - 1),
+                         std::round((w - d.frequency_rad_s.front()) / o.frequency_step_rad_s)));
+    return d.mean_power[index];
+  };
+  d.peak_ratio = *peak_it;
+  const double contrast =
+      std::min(*peak_it / std::max(power_at(0.5 * omega), 1e-12),
+               *peak_it / std::max(power_at(std::min(2.0 * omega, o.max_frequency_rad_s)), 1e-12));
+  d.detected =
+      peak > 0 && peak + 1 < m && *peak_it >= o.min_peak_ratio && contrast >= o.min_contrast;
+  if (!d.detected) return d;
+  d.natural_frequency_rad_s = omega;
+  // Damping from the half-power width of the peak (above the white floor of 1).
+  const double half = 1.0 + 0.5 * (*peak_it - 1.0);
+  std::size_t lo = peak, hi = peak;
+  while (lo > 0 && d.mean_power[lo] > half) --lo;
+  while (hi + 1 < m && d.mean_power[hi] > half) ++hi;
+  // The smoothing widens the peak by about its own width: take it off.
+  const double width =
+      std::max((hi - lo) * o.frequency_step_rad_s - (o.smoothing_bins - 1) * o.frequency_step_rad_s,
+               2.0 * o.frequency_step_rad_s);
+  d.damping = std::clamp(width / (2.0 * omega), 0.02, 0.5);
+  // Velocity gain per state from the band power: the whitened periodogram over the white
+  // floor integrates (over the band) to the wave velocity variance / sigma^2; the process
+  // G / (s^2 + 2 lambda w s + w^2) driven by unit white noise has variance G^2 / (4 lambda w^3).
+  for (int j = 0; j < 3; ++j) {
+    double excess = 0.0;
+    for (std::size_t i = 0; i < m; ++i) excess += std::max(0.0, power[j][i] - 1.0);
+    // Periodogram ordinates integrate to the variance as sum * d(omega) * T / pi.
+    const double variance = excess * o.frequency_step_rad_s * period_s / 3.14159265358979323846 *
+                            noise_std[j] * noise_std[j];
+    d.velocity_gain[j] =
+        std::sqrt(std::max(0.0, variance) * 4.0 * d.damping * omega * omega * omega);
+  }
+  return d;
+}
+
+WaveInnovationFilter::WaveInnovationFilter(const WaveChannel& c, double period_s,
+                                           std::size_t samples) {
+  // x = [v_w, v_w_dot, v_d, a = d / M]; continuous A and noise inputs.
+  using Matrix4 = Eigen::Matrix4d;
+  using Vector4 = Eigen::Vector4d;
+  Matrix4 a = Matrix4::Zero();
+  a(0, 1) = 1.0;
+  a(1, 0) = -c.natural_frequency_rad_s * c.natural_frequency_rad_s;
+  a(1, 1) = -2.0 * c.damping * c.natural_frequency_rad_s;
+  a(2, 2) = -1.0 / c.time_constant_s;
+  a(2, 3) = 1.0;
+  Matrix4 qc = Matrix4::Zero();
+  qc(1, 1) = c.velocity_gain * c.velocity_gain;
+  qc(3, 3) = c.drift_intensity / (c.inertia * c.inertia);
+  // Discretise on fine steps: Phi = (I + A h)^n, Q accumulated.
+  const int sub = 50;
+  const double h = period_s / sub;
+  const Matrix4 step = Matrix4::Identity() + a * h;
+  Matrix4 phi = Matrix4::Identity();
+  Matrix4 q = Matrix4::Zero();
+  for (int i = 0; i < sub; ++i) {
+    phi = step * phi;
+    q = step * q * step.transpose() + qc * h;
+  }
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 4; ++col) phi_[r][col] = phi(r, col);
+  // Initial covariance: the wave process stationary, the drift zero (it starts at zero).
+  Matrix4 p = Matrix4::Zero();
+  const double w = c.natural_frequency_rad_s;
+  p(0, 0) = c.velocity_gain * c.velocity_gain / (4.0 * c.damping * w * w * w);
+  p(1, 1) = p(0, 0) * w * w;
+  const Vector4 hvec(1.0, 0.0, 1.0, 0.0);
+  const double rv = c.noise_std * c.noise_std;
+  gain_.resize(samples);
+  inverse_std_.resize(samples);
+  log_det_ratio_ = 0.0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double s = hvec.dot(p * hvec) + rv;
+    const Vector4 kk = p * hvec / s;
+    for (int i = 0; i < 4; ++i) gain_[k][static_cast<std::size_t>(i)] = kk(i);
+    inverse_std_[k] = 1.0 / std::sqrt(s);
+    log_det_ratio_ += std::log(s / rv);
+    const Matrix4 posterior = (Matrix4::Identity() - kk * hvec.transpose()) * p;
+    p = phi * posterior * phi.transpose() + q;
+  }
+}
+
+void WaveInnovationFilter::whiten(const std::vector<double>& residual,
+                                  std::vector<double>& out) const {
+  out.resize(residual.size());
+  double x[4] = {0.0, 0.0, 0.0, 0.0};  // prior estimate
+  const std::size_t n = std::min(residual.size(), gain_.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double innovation = residual[k] - x[0] - x[2];
+    out[k] = innovation * inverse_std_[k];
+    double post[4];
+    for (int i = 0; i < 4; ++i) post[i] = x[i] + gain_[k][static_cast<std::size_t>(i)] * innovation;
+    for (int r = 0; r < 4; ++r)
+      x[r] =
+          phi_[r][0] * post[0] + phi_[r][1] * post[1] + phi_[r][2] * post[2] + phi_[r][3] * post[3];
+  }
+}
+
+double wave_force_gain(double velocity_gain, double mass) {
+  return velocity_gain * mass / std::sqrt(0.1);
+}
+
+}  // namespace usv::simgap
