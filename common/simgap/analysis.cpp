@@ -181,6 +181,14 @@ ResidualAnalysis analyse(const ReplayEngine& engine, const EffectSet& effects,
       for (std::size_t k = w0; k < w1; ++k) s += std::pow(a.anchored[k][j] / o.noise_std[j], 2);
       const double count = static_cast<double>(w1 - w0);
       const bool flagged = s / count > 1.0 + o.flag_sigma * std::sqrt(2.0 / count);
+      // A flagged run is cut where the Stinger state changes, so that each window names one
+      // model (raised or submerged).
+      if (open && flagged && log.stinger[w0] != log.stinger[open_from]) {
+        current.chi2_per_sample = chi2_sum / static_cast<double>(chi2_count);
+        current.regime = dominant_regime(a.regime, open_from, w0);
+        a.windows.push_back(current);
+        open = false;
+      }
       if (flagged && !open) {
         open = true;
         open_from = w0;

@@ -45,7 +45,9 @@ Identifier::Identifier(const ReplayEngine& engine, const IdentifyOptions& option
   all_[0] = 0;  // the first sample is the initial condition
   train_ = all_;
   holdout_.assign(n, 0);
-  const double block = std::max(options_.holdout_block_s, 5.0 * log.period_s);
+  // Blocks short enough that a short log still has several of each kind.
+  const double block =
+      std::max(std::min(options_.holdout_block_s, log.duration_s() / 6.0), 5.0 * log.period_s);
   for (std::size_t k = 1; k < n; ++k) {
     const auto index = static_cast<long>(std::floor((log.t_s[k] - log.t_s[0]) / block));
     if (index % 2 == 1) {
@@ -54,6 +56,7 @@ Identifier::Identifier(const ReplayEngine& engine, const IdentifyOptions& option
     }
   }
   residual_count_ = 3 * static_cast<std::size_t>(std::count(all_.begin(), all_.end(), 1));
+  holdout_count_ = static_cast<std::size_t>(std::count(holdout_.begin(), holdout_.end(), 1));
 }
 
 void Identifier::residuals(const EffectSet& effects, const std::vector<char>& mask,
@@ -344,55 +347,75 @@ Identification Identifier::run() {
   };
   std::vector<double> chosen_round_bic;
 
-  while (static_cast<int>(chosen.size()) < options_.max_effects) {
-    SelectionRound round;
-    for (EffectKind kind : options_.library) {
-      if (contains(chosen, kind)) continue;
-      CandidateTrial trial;
-      trial.kind = kind;
-      const SetFit f = fit_candidate(chosen, kind, current, all_);
-      trial.effects = f.effects;
-      trial.delta_bic = bic(chi2_current, parameters) - bic(f.chi2, f.parameter_count);
-      round.trials.push_back(trial);
-    }
-    std::vector<std::size_t> order(round.trials.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&round](std::size_t a, std::size_t b) {
-      return round.trials[a].delta_bic > round.trials[b].delta_bic;
-    });
-    for (std::size_t index : order) {
-      CandidateTrial& trial = round.trials[index];
-      const int extra = static_cast<int>(candidate(trial.kind).neutral.size());
-      const double delta_chi2 =
-          trial.delta_bic + extra * std::log(static_cast<double>(residual_count_));
-      if (trial.delta_bic <= options_.bic_threshold || !material(delta_chi2, chi2_current)) break;
-      // Held-out check: refit the set plus this candidate on the training blocks only and
-      // score the held-out blocks against the current set.
-      std::vector<EffectKind> kinds = chosen;
-      kinds.push_back(trial.kind);
-      const SetFit trained = fit(kinds, trial.effects, train_);
-      trial.delta_chi2_holdout = chi2(current, holdout_) - chi2(trained.effects, holdout_);
-      if (trial.delta_chi2_holdout <= 0.0) {
-        out.notes.push_back(candidate(trial.kind).name +
-                            " rejected: it does not improve the held-out blocks");
-        continue;
+  auto forward = [&]() {
+    chosen.clear();
+    current = base;
+    chi2_current = out.chi2_base;
+    parameters = 0;
+    out.rounds.clear();
+    while (static_cast<int>(chosen.size()) < options_.max_effects) {
+      SelectionRound round;
+      for (EffectKind kind : options_.library) {
+        if (contains(chosen, kind)) continue;
+        CandidateTrial trial;
+        trial.kind = kind;
+        const SetFit f = fit_candidate(chosen, kind, current, all_);
+        trial.effects = f.effects;
+        trial.delta_bic = bic(chi2_current, parameters) - bic(f.chi2, f.parameter_count);
+        round.trials.push_back(trial);
       }
-      round.chosen = static_cast<int>(index);
-      break;
+      std::vector<std::size_t> order(round.trials.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&round](std::size_t a, std::size_t b) {
+        return round.trials[a].delta_bic > round.trials[b].delta_bic;
+      });
+      for (std::size_t index : order) {
+        CandidateTrial& trial = round.trials[index];
+        const int extra = static_cast<int>(candidate(trial.kind).neutral.size());
+        const double delta_chi2 =
+            trial.delta_bic + extra * std::log(static_cast<double>(residual_count_));
+        if (trial.delta_bic <= options_.bic_threshold || !material(delta_chi2, chi2_current)) break;
+        // Held-out check: refit the set plus this candidate on the training blocks only and
+        // score the held-out blocks against the current set.
+        std::vector<EffectKind> kinds = chosen;
+        kinds.push_back(trial.kind);
+        const SetFit trained = fit(kinds, trial.effects, train_);
+        trial.delta_chi2_holdout = chi2(current, holdout_) - chi2(trained.effects, holdout_);
+        if (trial.delta_chi2_holdout <= 0.0 && holdout_count_ > 0) {
+          out.notes.push_back(candidate(trial.kind).name +
+                              " rejected: it does not improve the held-out blocks");
+          continue;
+        }
+        round.chosen = static_cast<int>(index);
+        break;
+      }
+      out.rounds.push_back(round);
+      if (round.chosen < 0) break;
+      const CandidateTrial& winner = round.trials[static_cast<std::size_t>(round.chosen)];
+      chosen.push_back(winner.kind);
+      current = winner.effects;
+      parameters += static_cast<int>(candidate(winner.kind).neutral.size());
+      chi2_current = chi2(current, all_);
+      chosen_round_bic.push_back(winner.delta_bic);
     }
-    out.rounds.push_back(round);
-    if (round.chosen < 0) break;
-    const CandidateTrial& winner = round.trials[static_cast<std::size_t>(round.chosen)];
-    chosen.push_back(winner.kind);
-    current = winner.effects;
-    parameters += static_cast<int>(candidate(winner.kind).neutral.size());
-    chi2_current = chi2(current, all_);
-    chosen_round_bic.push_back(winner.delta_bic);
-  }
+  };
+  forward();
 
-  // With waves, re-estimate their model from the residual of the chosen effects (the first
-  // estimate also saw what those effects left).
-  if (wave_model_ && !chosen.empty()) detect(current);
+  // Re-examine the waves on the residual of the chosen effects: the first look also saw what
+  // those effects left (a large deterministic residual can hide the peak, and it biases the
+  // wave model's estimate). Waves found only now: repeat the selection under the wave model.
+  if (!chosen.empty() && options_.detect_waves) {
+    const bool had_waves = wave_model_;
+    detect(current);
+    if (wave_model_ && !had_waves) {
+      out.notes.push_back(
+          "waves found in the residual of the first selection; selection repeated with the "
+          "wave model");
+      out.chi2_base = chi2(base, all_);
+      forward();
+      if (!chosen.empty()) detect(current);
+    }
+  }
 
   // Backward check: every chosen effect must still pay for itself with the others refitted.
   std::vector<double> removal_bic(chosen.size(), 0.0);

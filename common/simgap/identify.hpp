@@ -122,6 +122,7 @@ class Identifier {
   std::vector<char> train_;
   std::vector<char> holdout_;
   std::size_t residual_count_ = 0;
+  std::size_t holdout_count_ = 0;
   bool wave_model_ = false;
   std::array<WaveInnovationFilter, 3> wave_filters_;
 };

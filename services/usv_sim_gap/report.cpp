@@ -125,6 +125,19 @@ std::string write_report(const std::string& out_dir, const ReportInputs& in) {
      << "set xlabel 't [s]'\nset ylabel 'error [m]'\nset title 'Open-loop position error'\n"
      << "plot '" << data << "' u 1:29 w l lc rgb '#c03030' t 'before', '' u 1:30 w l lc rgb "
      << "'#3050c0' t 'after'\n";
+  const bool have_spectrum = !id.waves.frequency_rad_s.empty();
+  if (have_spectrum) {
+    std::ofstream spectrum((figures / "spectrum.dat").string());
+    for (std::size_t i = 0; i < id.waves.frequency_rad_s.size(); ++i)
+      spectrum << id.waves.frequency_rad_s[i] << ' ' << id.waves.mean_power[i] << '\n';
+    gp << "set terminal pngcairo size 800,300 font 'sans,9'\nset logscale y\n"
+       << "set output '" << (figures / "spectrum.png").string() << "'\n"
+       << "set xlabel 'omega [rad/s]'\nset ylabel 'periodogram / white floor'\n"
+       << "set title 'Residual periodogram (mean of u, v, r, whitened by table 3.1); waves "
+       << "peak test'\nplot '" << (figures / "spectrum.dat").string()
+       << "' u 1:2 w l lc rgb '#c03030' t 'residual, bare model', 1 w l lc rgb '#909090' t "
+       << "'white floor'\nunset logscale y\n";
+  }
   const std::string script = (figures / "plots.gp").string();
   simgap::write_text(script, gp.str());
   std::string warning;
@@ -187,6 +200,18 @@ std::string write_report(const std::string& out_dir, const ReportInputs& in) {
     h << "</table>\n";
   }
   for (const auto& n : id.notes) h << "<p>" << html_escape(n) << "</p>\n";
+  h << "<p>Waves test: the residual periodogram's peak is " << fmt(id.waves.peak_ratio, "%.1f")
+    << " times the white floor";
+  if (id.waves.detected) {
+    h << ": waves found at omega_n = " << fmt(id.waves.natural_frequency_rad_s, "%.2f")
+      << " rad/s, lambda = " << fmt(id.waves.damping, "%.3f")
+      << "; the deterministic candidates were judged on the innovations of the wave-plus-"
+      << "noise Kalman filter (a random effect: the open-loop gap cannot shrink for it)";
+  } else {
+    h << ": no waves";
+  }
+  h << ".</p>\n";
+  if (have_spectrum) h << "<img src='figures/spectrum.png'><br>\n";
 
   for (int s = 0; s < 2; ++s) {
     const simgap::ResidualAnalysis& a = s ? after : before;
