@@ -126,6 +126,7 @@ void set_internal(EffectSet& e, EffectKind kind, const std::vector<double>& p) {
 void clear_effect(EffectSet& e, EffectKind kind) {
   set_internal(e, kind, candidate(kind).neutral);
   if (kind == EffectKind::kStingerAsymmetry) e.asymmetry_when_raised = false;
+  if (kind == EffectKind::kCurrent) e.current_measured_relative = false;
 }
 
 namespace {

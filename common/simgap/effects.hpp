@@ -50,6 +50,9 @@ struct EffectSet {
   /// Whether the asymmetry also acts with the Stinger raised (section 2.3.1 shows it with the
   /// Stinger submerged; a skewed mounting may act in both states).
   bool asymmetry_when_raised = false;
+  /// Whether the logged velocities are relative to the water (e.g. a water-track log)
+  /// instead of over ground (the INS, default). The pose always moves over ground.
+  bool current_measured_relative = false;
   double iz_scale = 1.0;
   double m_scale = 1.0;
   Vector3 velocity_bias = Vector3::Zero();  // [u m/s, v m/s, r rad/s]

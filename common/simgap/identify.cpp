@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 namespace usv::simgap {
@@ -167,39 +168,58 @@ void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& 
       }
     }
   }
-  // Local refinement of omega and lambda around the grid's best (the grid is coarse).
-  for (int pass = 0; pass < 2; ++pass) {
-    const WaveDetection centre = best;
-    for (double dw : {-0.01, 0.0, 0.01}) {
-      for (double scale_lambda : {0.8, 0.9, 1.0, 1.12, 1.25}) {
-        if (dw == 0.0 && scale_lambda == 1.0) continue;
-        const double omega = centre.natural_frequency_rad_s + dw * (pass ? 0.5 : 1.0);
-        const double lambda = centre.damping * (pass ? std::sqrt(scale_lambda) : scale_lambda);
-        double total = 0.0;
-        Vector3 gains = Vector3::Zero();
-        for (int j = 0; j < 3; ++j) {
-          const double g0 = centre.velocity_gain[j] * std::sqrt(lambda / centre.damping);
-          double best_j = 1e300;
-          for (double scale : {0.9, 0.95, 1.0, 1.05, 1.1}) {
-            const WaveInnovationFilter filter(wave_channel(j, omega, lambda, g0 * scale),
-                                              log.period_s, residual.size());
-            filter.whiten(series[static_cast<std::size_t>(j)], white);
-            const double value = sum_of_squares(white) + filter.log_det_ratio();
-            if (value < best_j) {
-              best_j = value;
-              gains[j] = g0 * scale;
-            }
-          }
-          total += best_j;
-        }
-        if (total < best_total) {
-          best_total = total;
-          best.natural_frequency_rad_s = omega;
-          best.damping = lambda;
-          best.velocity_gain = gains;
-        }
+  // Refinement: golden-section searches, per-state gains inside each (omega, lambda)
+  // evaluation, then lambda and omega in turn (the grid is coarse).
+  auto golden = [](const std::function<double(double)>& f, double lo, double hi, int steps) {
+    const double ratio = 0.6180339887498949;
+    double a = lo, b = hi;
+    double c = b - ratio * (b - a), d = a + ratio * (b - a);
+    double fc = f(c), fd = f(d);
+    for (int i = 0; i < steps; ++i) {
+      if (fc < fd) {
+        b = d;
+        d = c;
+        fd = fc;
+        c = b - ratio * (b - a);
+        fc = f(c);
+      } else {
+        a = c;
+        c = d;
+        fc = fd;
+        d = a + ratio * (b - a);
+        fd = f(d);
       }
     }
+    return fc < fd ? c : d;
+  };
+  auto profile = [&](double omega, double lambda, Vector3& gains) {
+    double total = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      auto cost = [&](double log_gain) {
+        const WaveInnovationFilter filter(wave_channel(j, omega, lambda, std::exp(log_gain)),
+                                          log.period_s, residual.size());
+        filter.whiten(series[static_cast<std::size_t>(j)], white);
+        return sum_of_squares(white) + filter.log_det_ratio();
+      };
+      const double centre =
+          std::log(std::max(best.velocity_gain[j], 1e-9) * std::sqrt(lambda / best.damping));
+      const double g = golden(cost, centre - 0.4, centre + 0.4, 10);
+      gains[j] = std::exp(g);
+      total += cost(g);
+    }
+    return total;
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    Vector3 gains;
+    const double omega = best.natural_frequency_rad_s;
+    const double log_lambda = golden([&](double l) { return profile(omega, std::exp(l), gains); },
+                                     std::log(best.damping) - 0.5, std::log(best.damping) + 0.5, 8);
+    best.damping = std::exp(log_lambda);
+    const double omega_best = golden([&](double w) { return profile(w, best.damping, gains); },
+                                     omega - 0.03, omega + 0.03, 6);
+    best.natural_frequency_rad_s = omega_best;
+    profile(best.natural_frequency_rad_s, best.damping, gains);
+    best.velocity_gain = gains;
   }
   waves = best;
 }
@@ -298,6 +318,12 @@ Identifier::SetFit Identifier::fit_candidate(const std::vector<EffectKind>& chos
     EffectSet both = start;
     both.asymmetry_when_raised = true;
     starts.push_back(both);
+  }
+  if (kind == EffectKind::kCurrent) {
+    // Two readings of the logged velocity: over ground (INS) or through the water.
+    EffectSet relative = start;
+    relative.current_measured_relative = true;
+    starts.push_back(relative);
   }
   SetFit best;
   bool have = false;

@@ -36,6 +36,8 @@ void declare(config::Schema& s, EffectsFileParams& p) {
             g.number("speed_ms", p.current_speed_ms, 0.0, {0.0, 10.0}, "m/s", "water speed");
             g.number("direction_deg", p.current_direction_deg, 0.0, {-360.0, 360.0}, "deg",
                      "direction it flows toward, clockwise from north");
+            g.flag("measured_relative", p.current_measured_relative, false,
+                   "the logged velocities are through the water, not over ground");
           });
   s.group("velocity_bias", "constant bias of the measured BODY velocities", [&](config::Schema& g) {
     g.flag("enabled", p.bias_enabled, false, "switch the effect on");
@@ -92,6 +94,7 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
     y << "current:\n  enabled: true\n  speed_ms: " << number(speed)
       << "\n  direction_deg: " << number(direction_deg(e.current_north_ms, e.current_east_ms))
       << "\n";
+    if (e.current_measured_relative) y << "  measured_relative: true\n";
   }
   if (e.velocity_bias.norm() > 0.0) {
     y << "velocity_bias:\n  enabled: true\n  u: " << number(e.velocity_bias.x())
@@ -124,6 +127,7 @@ EffectSet effects_from_file(const EffectsFileParams& p) {
     const double a = core::deg2rad(p.current_direction_deg);
     e.current_north_ms = p.current_speed_ms * std::cos(a);
     e.current_east_ms = p.current_speed_ms * std::sin(a);
+    e.current_measured_relative = p.current_measured_relative;
   }
   if (p.bias_enabled) e.velocity_bias = Vector3(p.bias_u, p.bias_v, p.bias_r);
   if (p.waves_enabled) {

@@ -32,6 +32,7 @@ struct EffectsFileParams {
   bool current_enabled = false;
   double current_speed_ms = 0.0;
   double current_direction_deg = 0.0;
+  bool current_measured_relative = false;
   bool bias_enabled = false;
   double bias_u = 0.0, bias_v = 0.0, bias_r = 0.0;
   bool noise_enabled = true;

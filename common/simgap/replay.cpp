@@ -58,7 +58,8 @@ void ReplayEngine::run(const EffectSet& e, const ReplayOptions& options, ReplayR
   auto measure = [&](std::size_t k) {
     out.eta[k] = eta;
     Vector3 y = nu_r + e.velocity_bias;
-    if (has_current) y += current_body(e, std::cos(eta.z()), std::sin(eta.z()));
+    if (has_current && !e.current_measured_relative)
+      y += current_body(e, std::cos(eta.z()), std::sin(eta.z()));
     out.measurement[k] = y;
   };
   measure(0);

@@ -12,7 +12,8 @@
 //                      eq. 3.8 in BODY;
 //   dynamics           M nu_r_dot + C(nu_r) nu_r + D(nu_r) nu_r = force, with nu_r the
 //                      velocity relative to the water; eta_dot = R(psi) nu_r + V_current;
-//   measurement        nu_r + R(psi)^T V_current + velocity_bias (ground velocity, biased).
+//   measurement        nu_r + R(psi)^T V_current + velocity_bias (ground velocity, biased;
+//                      nu_r + bias when the log's velocities are relative to the water).
 //
 // Modes: open loop (pose and velocity free from the first sample), anchored heading (the
 // pose is reset to the logged, noise-free one at every sample; velocities stay open loop:

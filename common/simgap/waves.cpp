@@ -81,11 +81,11 @@ WaveDetection detect_waves(const std::vector<Vector3>& residual, const Vector3& 
     return d.mean_power[index];
   };
   d.peak_ratio = *peak_it;
-  const double contrast =
-      std::min(*peak_it / std::max(power_at(0.5 * omega), 1e-12),
-               *peak_it / std::max(power_at(std::min(2.0 * omega, o.max_frequency_rad_s)), 1e-12));
-  d.detected =
-      peak > 0 && peak + 1 < m && *peak_it >= o.min_peak_ratio && contrast >= o.min_contrast;
+  const double contrast_low = *peak_it / std::max(power_at(0.5 * omega), 1e-12);
+  const double contrast_high =
+      *peak_it / std::max(power_at(std::min(2.0 * omega, o.max_frequency_rad_s)), 1e-12);
+  d.detected = peak > 0 && peak + 1 < m && *peak_it >= o.min_peak_ratio &&
+               contrast_low >= o.min_contrast_low && contrast_high >= o.min_contrast_high;
   if (!d.detected) return d;
   d.natural_frequency_rad_s = omega;
   // Damping from the half-power width of the peak (above the white floor of 1).

@@ -35,8 +35,9 @@ struct WaveDetectOptions {
   double max_frequency_rad_s = 4.0;
   double frequency_step_rad_s = 0.01;
   int smoothing_bins = 15;
-  double min_peak_ratio = 4.0;  // peak over the white floor
-  double min_contrast = 3.0;    // peak over the power at half and at twice its frequency
+  double min_peak_ratio = 4.0;     // peak over the white floor
+  double min_contrast_low = 2.0;   // peak over the power at half its frequency
+  double min_contrast_high = 3.0;  // peak over the power at twice its frequency
 };
 
 /// Looks for the wave peak in a residual (physical units) sampled every period_s.

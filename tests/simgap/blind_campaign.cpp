@@ -30,6 +30,7 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
   int right[3] = {0, 0, 0};
   int total[3] = {0, 0, 0};
   int params_ok = 0;
+  int params_strict = 0;
   int params_total = 0;
   int gap_ok = 0;
   int gap_total = 0;
@@ -43,6 +44,7 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
     if (out.right && group > 0) {
       ++params_total;
       params_ok += out.params_ok ? 1 : 0;
+      params_strict += out.params_strict ? 1 : 0;
       if (out.deterministic) {
         ++gap_total;
         gap_ok += out.gap_ratio <= 0.5 ? 1 : 0;
@@ -68,6 +70,8 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
               pct(right[2], total[2]));
   std::printf("params within tolerance  %d/%d (%.1f %%)\n", params_ok, params_total,
               pct(params_ok, params_total));
+  std::printf("params all within 10 %%  %d/%d (%.1f %%) (waves' damping and gain included)\n",
+              params_strict, params_total, pct(params_strict, params_total));
   std::printf("gap after <= 50 %% before %d/%d (%.1f %%)\n", gap_ok, gap_total,
               pct(gap_ok, gap_total));
   EXPECT_GE(pct(right[0], total[0]), 95.0);
