@@ -11,10 +11,13 @@
 namespace usv::simgap {
 
 void declare(config::Schema& s, EffectsFileParams& p) {
-  s.text("integrator", p.integrator, "euler", {"euler", "rk4"},
-         "integration scheme of the physics step");
-  s.number("internal_step_s", p.internal_step_s, 0.01, {1e-4, 0.1}, "s", "physics step");
-  s.number("io_period_s", p.io_period_s, 0.1, {0.01, 1.0}, "s", "demand/measurement period");
+  s.group(
+      "integration", "time steps and integrator (the simulator's group)", [&](config::Schema& g) {
+        g.number("io_period_s", p.io_period_s, 0.1, {0.01, 1.0}, "s", "demand/measurement period");
+        g.number("internal_step_s", p.internal_step_s, 0.01, {1e-4, 0.1}, "s", "physics step");
+        g.text("integrator", p.integrator, "euler", {"euler", "rk4"},
+               "integration scheme of the physics step");
+      });
   s.group("actuator_delay", "thesis 3.1.2: demands take effect later", [&](config::Schema& g) {
     g.flag("enabled", p.delay_enabled, false, "switch the effect on");
     g.number("delay_s", p.delay_s, 0.0, {0.0, 5.0}, "s", "delay from sent to in effect");
@@ -63,6 +66,7 @@ void declare(config::Schema& s, EffectsFileParams& p) {
 }
 
 namespace {
+constexpr double kIoPeriod_s = 0.1;  // the logs' and the simulator's io period (10 Hz)
 std::string number(double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.6g", value);
@@ -77,9 +81,14 @@ double direction_deg(double north, double east) {
 std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
   std::ostringstream y;
   y << "# Effects found by usv-sim-gap (effects file of the simulator and usv-replay).\n"
-    << "integrator: euler\ninternal_step_s: 0.01\n";
-  if (e.delay_s > 0.0)
-    y << "actuator_delay:\n  enabled: true\n  delay_s: " << number(e.delay_s) << "\n";
+    << "integration:\n  io_period_s: 0.1\n  internal_step_s: 0.01\n  integrator: euler\n";
+  if (e.delay_s > 0.0) {
+    // The simulator's queue (section 3.1.2, 3 x (N+1)) puts a demand in effect N+1 io ticks
+    // after it was sent, N = delay_s / io period: the file holds the delay in effect minus
+    // one period, so that the simulator reproduces the log (loading adds the period back).
+    y << "actuator_delay:\n  enabled: true\n  delay_s: " << number(e.delay_s - kIoPeriod_s)
+      << "  # in effect after " << number(e.delay_s) << " s (N+1 ticks of the queue)\n";
+  }
   if (e.lag_time_constant_s > 0.0)
     y << "actuator_lag:\n  enabled: true\n  time_constant_s: " << number(e.lag_time_constant_s)
       << "\n";
@@ -116,7 +125,7 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
 
 EffectSet effects_from_file(const EffectsFileParams& p) {
   EffectSet e;
-  if (p.delay_enabled) e.delay_s = p.delay_s;
+  if (p.delay_enabled) e.delay_s = p.delay_s + p.io_period_s;  // N+1 ticks (see above)
   if (p.lag_enabled) e.lag_time_constant_s = p.lag_time_constant_s;
   if (p.world_force_enabled) {
     const double a = core::deg2rad(p.force_direction_deg);

@@ -1,5 +1,5 @@
 usv_test(test_simgap SOURCES test_simgap.cpp DEPS usv_simgap)
-usv_test(test_simgap_samples SOURCES test_samples.cpp DEPS usv_simgap TIMEOUT 120)
+usv_test(test_simgap_samples SOURCES test_samples.cpp DEPS usv_simgap usv_sim TIMEOUT 120)
 add_dependencies(test_simgap_samples usv-sim-gap)
 usv_test(test_simgap_blind SOURCES test_blind.cpp DEPS usv_simgap usv_sim TIMEOUT 120)
 # The larger blind campaign with the confusion matrix: `ctest -L long -R BlindCampaign -V`.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/replay.hpp"
 #include "simgap/identify.hpp"
 #include "simgap/output.hpp"
 
@@ -133,4 +134,27 @@ TEST(Tool, HelpListsTheOptionsAndMissingArgumentsExitTwo) {
   for (const char* option : {"--model", "--log", "--out", "--json", "--fit-base"})
     EXPECT_NE(help.find(option), std::string::npos) << option;
   EXPECT_EQ(run_tool("--model " + kVesselFile, out), 2);
+}
+
+TEST(Tool, WrittenFilesLoadInTheSimulatorAndReproduceTheDelaySample) {
+  // The effects file follows the simulator's groups and conventions: its replay of the log
+  // with the written files stays on the logged track (the bare model drifts metres away).
+  const std::string out = std::string(USV_BINARY_DIR) + "/simgap_tool_ex1_sim";
+  fs::remove_all(out);
+  const std::string log = kSource + "/tests/data/ex1_delay.csv.gz";
+  ASSERT_EQ(run_tool("--model " + kVesselFile + " --log " + log + " --out " + out +
+                         " --no-report --quiet",
+                     out),
+            0);
+  const auto vessel = usv::model::load_vessel(out + "/model_out.yaml");
+  usv::sim::SimParams params = usv::sim::load_sim_params(out + "/effects_out.yaml");
+  params.measurement_noise.enabled = false;  // compare the deterministic part
+  const auto rows = usv::sim::read_log_csv(log);
+  const auto gap = usv::sim::compare_logs(usv::sim::replay_log(vessel, params, rows), rows);
+  const auto bare = usv::sim::compare_logs(
+      usv::sim::replay_log(usv::model::load_vessel(kVesselFile), usv::sim::SimParams{}, rows),
+      rows);
+  EXPECT_GT(bare.max_position_error_m, 5.0);
+  EXPECT_LT(gap.max_position_error_m, 0.5);
+  EXPECT_LT(gap.velocity_rms.x(), 0.012);
 }
