@@ -102,8 +102,10 @@ WaveChannel Identifier::wave_channel(int j, double omega, double lambda, double 
   const double submerged =
       static_cast<double>(std::count(log.stinger.begin(), log.stinger.end(), 1)) /
       static_cast<double>(std::max<std::size_t>(1, log.size()));
-  const auto& r = engine_.vessel().raised;
-  const auto& s = engine_.vessel().submerged;
+  // The hull as currently fitted (an inertia mismatch changes the masses the waves act on).
+  const model::VesselParams hull = apply_to_vessel(engine_.vessel(), wave_hull_effects_);
+  const auto& r = hull.raised;
+  const auto& s = hull.submerged;
   auto mix = [submerged](double a, double b) { return (1.0 - submerged) * a + submerged * b; };
   const double inertia[3] = {mix(r.m, s.m), mix(r.m, s.m), mix(r.I_z, s.I_z)};
   const double damping[3] = {-mix(r.X_u, s.X_u), -mix(r.Y_v, s.Y_v), -mix(r.N_r, s.N_r)};
@@ -140,7 +142,7 @@ void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& 
   WaveDetection best = waves;
   std::vector<double> white;
   const double w0 = waves.natural_frequency_rad_s;
-  for (double omega : {w0 - 0.04, w0 - 0.02, w0, w0 + 0.02, w0 + 0.04}) {
+  for (double omega : {w0 - 0.03, w0, w0 + 0.03}) {
     for (double lambda : {0.03, 0.05, 0.07, 0.1, 0.14, 0.2, 0.3}) {
       double total = 0.0;
       Vector3 gains = Vector3::Zero();
@@ -148,7 +150,7 @@ void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& 
         // The periodogram's gain scales with sqrt(lambda) for a given peak height.
         const double g0 = waves.velocity_gain[j] * std::sqrt(lambda / waves.damping);
         double best_j = 1e300;
-        for (double scale : {0.5, 0.7, 0.85, 1.0, 1.2, 1.4, 2.0}) {
+        for (double scale : {0.5, 0.75, 1.0, 1.4, 2.0}) {
           const WaveInnovationFilter filter(wave_channel(j, omega, lambda, g0 * scale),
                                             log.period_s, residual.size());
           filter.whiten(series[static_cast<std::size_t>(j)], white);
@@ -345,6 +347,7 @@ Identification Identifier::run() {
   const double chi2_white = chi2(base, all_);
   double wave_log_det = 0.0;  // sum of ln(S / sigma^2) over the residuals, wave model
   auto detect = [&](const EffectSet& effects) {
+    wave_hull_effects_ = effects;
     const std::vector<Vector3> residual = anchored_residual(engine_, effects, options_.step_s);
     out.waves = detect_waves(residual, options_.noise_std, engine_.log().period_s);
     if (out.waves.detected && options_.detect_waves) refine_waves(out.waves, residual);
@@ -406,7 +409,13 @@ Identification Identifier::run() {
         std::vector<EffectKind> kinds = chosen;
         kinds.push_back(trial.kind);
         const SetFit trained = fit(kinds, trial.effects, train_);
+        // With waves, the held-out blocks are scored on the residual itself: the wave model's
+        // drift states slowly take up a constant offset, so later blocks would not show what
+        // a real bias or force explains there.
+        const bool wave_model = wave_model_;
+        wave_model_ = false;
         trial.delta_chi2_holdout = chi2(current, holdout_) - chi2(trained.effects, holdout_);
+        wave_model_ = wave_model;
         if (trial.delta_chi2_holdout <= 0.0 && holdout_count_ > 0) {
           out.notes.push_back(candidate(trial.kind).name +
                               " rejected: it does not improve the held-out blocks");
@@ -575,7 +584,7 @@ Identification Identifier::run() {
     FoundEffect found;
     found.kind = EffectKind::kWaves;
     const WaveDetection& w = out.waves;
-    const double mass = engine_.vessel().raised.m;
+    const double mass = engine_.vessel().raised.m * current.m_scale;
     const double gain = 0.5 * (wave_force_gain(w.velocity_gain.x(), mass) +
                                wave_force_gain(w.velocity_gain.y(), mass));
     out.fitted.wave_gain = gain;

@@ -124,6 +124,7 @@ class Identifier {
   std::size_t residual_count_ = 0;
   std::size_t holdout_count_ = 0;
   bool wave_model_ = false;
+  EffectSet wave_hull_effects_;  // effects whose hull the wave model uses
   std::array<WaveInnovationFilter, 3> wave_filters_;
 };
 

@@ -115,64 +115,88 @@ WaveDetection detect_waves(const std::vector<Vector3>& residual, const Vector3& 
 
 WaveInnovationFilter::WaveInnovationFilter(const WaveChannel& c, double period_s,
                                            std::size_t samples) {
-  // x = [v_w, v_w_dot, v_d, a = d / M]; continuous A and noise inputs.
-  using Matrix4 = Eigen::Matrix4d;
-  using Vector4 = Eigen::Vector4d;
-  Matrix4 a = Matrix4::Zero();
+  // x = [z1, z2, v_w, v_d, a]: the wave force K z2 with z1'' + 2 lambda w z1' + w^2 z1 = w_1
+  // (eq. 3.5: h(s) = K s / (...)), through the hull: v_w' = G z2 - v_w / tau (G = K / M);
+  // the drift: v_d' = a - v_d / tau, a' = w_2 / M (eq. 3.6). Measured: v_w + v_d + noise.
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
+  const double w = c.natural_frequency_rad_s;
+  Matrix5 a = Matrix5::Zero();
   a(0, 1) = 1.0;
-  a(1, 0) = -c.natural_frequency_rad_s * c.natural_frequency_rad_s;
-  a(1, 1) = -2.0 * c.damping * c.natural_frequency_rad_s;
+  a(1, 0) = -w * w;
+  a(1, 1) = -2.0 * c.damping * w;
+  a(2, 1) = c.velocity_gain;
   a(2, 2) = -1.0 / c.time_constant_s;
-  a(2, 3) = 1.0;
-  Matrix4 qc = Matrix4::Zero();
-  qc(1, 1) = c.velocity_gain * c.velocity_gain;
-  qc(3, 3) = c.drift_intensity / (c.inertia * c.inertia);
+  a(3, 3) = -1.0 / c.time_constant_s;
+  a(3, 4) = 1.0;
+  Matrix5 qc = Matrix5::Zero();
+  qc(1, 1) = 1.0;
+  qc(4, 4) = c.drift_intensity / (c.inertia * c.inertia);
   // Discretise on fine steps: Phi = (I + A h)^n, Q accumulated.
   const int sub = 50;
   const double h = period_s / sub;
-  const Matrix4 step = Matrix4::Identity() + a * h;
-  Matrix4 phi = Matrix4::Identity();
-  Matrix4 q = Matrix4::Zero();
+  const Matrix5 step = Matrix5::Identity() + a * h;
+  Matrix5 phi = Matrix5::Identity();
+  Matrix5 q = Matrix5::Zero();
   for (int i = 0; i < sub; ++i) {
     phi = step * phi;
     q = step * q * step.transpose() + qc * h;
   }
-  for (int r = 0; r < 4; ++r)
-    for (int col = 0; col < 4; ++col) phi_[r][col] = phi(r, col);
-  // Initial covariance: the wave process stationary, the drift zero (it starts at zero).
-  Matrix4 p = Matrix4::Zero();
-  const double w = c.natural_frequency_rad_s;
-  p(0, 0) = c.velocity_gain * c.velocity_gain / (4.0 * c.damping * w * w * w);
-  p(1, 1) = p(0, 0) * w * w;
-  const Vector4 hvec(1.0, 0.0, 1.0, 0.0);
+  for (int r = 0; r < 5; ++r)
+    for (int col = 0; col < 5; ++col) phi_[r][col] = phi(r, col);
+  // Initial covariance: the wave states stationary (discrete Lyapunov iteration), the drift
+  // zero (it starts at zero).
+  Matrix5 q_wave = q;
+  q_wave.block<2, 5>(3, 0).setZero();
+  q_wave.block<5, 2>(0, 3).setZero();
+  // Doubling: P = sum_k Phi^k Q Phi^k^T, summed in 2^25 terms.
+  Matrix5 p = q_wave;
+  Matrix5 power = phi;
+  for (int i = 0; i < 25; ++i) {
+    p += power * p * power.transpose();
+    power = power * power;
+  }
+  const Vector5 hvec = (Vector5() << 0.0, 0.0, 1.0, 1.0, 0.0).finished();
   const double rv = c.noise_std * c.noise_std;
   gain_.resize(samples);
   inverse_std_.resize(samples);
   log_det_ratio_ = 0.0;
-  for (std::size_t k = 0; k < samples; ++k) {
+  double previous_s = 0.0;
+  std::size_t k = 0;
+  for (; k < samples; ++k) {
     const double s = hvec.dot(p * hvec) + rv;
-    const Vector4 kk = p * hvec / s;
-    for (int i = 0; i < 4; ++i) gain_[k][static_cast<std::size_t>(i)] = kk(i);
+    const Vector5 kk = p * hvec / s;
+    for (int i = 0; i < 5; ++i) gain_[k][static_cast<std::size_t>(i)] = kk(i);
     inverse_std_[k] = 1.0 / std::sqrt(s);
     log_det_ratio_ += std::log(s / rv);
-    const Matrix4 posterior = (Matrix4::Identity() - kk * hvec.transpose()) * p;
+    const Matrix5 posterior = (Matrix5::Identity() - kk * hvec.transpose()) * p;
     p = phi * posterior * phi.transpose() + q;
+    // Once the filter has reached its steady state, the remaining gains are the same.
+    if (k > 50 && std::abs(s - previous_s) < 1e-12 * s) break;
+    previous_s = s;
+  }
+  for (std::size_t rest = k + 1; rest < samples; ++rest) {
+    gain_[rest] = gain_[k];
+    inverse_std_[rest] = inverse_std_[k];
+    log_det_ratio_ += std::log(1.0 / (inverse_std_[k] * inverse_std_[k]) / rv);
   }
 }
 
 void WaveInnovationFilter::whiten(const std::vector<double>& residual,
                                   std::vector<double>& out) const {
   out.resize(residual.size());
-  double x[4] = {0.0, 0.0, 0.0, 0.0};  // prior estimate
+  double x[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // prior estimate
   const std::size_t n = std::min(residual.size(), gain_.size());
   for (std::size_t k = 0; k < n; ++k) {
-    const double innovation = residual[k] - x[0] - x[2];
+    const double innovation = residual[k] - x[2] - x[3];
     out[k] = innovation * inverse_std_[k];
-    double post[4];
-    for (int i = 0; i < 4; ++i) post[i] = x[i] + gain_[k][static_cast<std::size_t>(i)] * innovation;
-    for (int r = 0; r < 4; ++r)
-      x[r] =
-          phi_[r][0] * post[0] + phi_[r][1] * post[1] + phi_[r][2] * post[2] + phi_[r][3] * post[3];
+    double post[5];
+    for (int i = 0; i < 5; ++i) post[i] = x[i] + gain_[k][static_cast<std::size_t>(i)] * innovation;
+    for (int r = 0; r < 5; ++r) {
+      double sum = 0.0;
+      for (int col = 0; col < 5; ++col) sum += phi_[r][col] * post[col];
+      x[r] = sum;
+    }
   }
 }
 

@@ -44,8 +44,9 @@ struct WaveDetectOptions {
 WaveDetection detect_waves(const std::vector<Vector3>& residual, const Vector3& noise_std,
                            double period_s, const WaveDetectOptions& options = {});
 
-/// Kalman filter of one state's residual under the wave model: the wave velocity process
-/// (2 states), the drift of eq. 3.6 (a random-walk force d through the hull's first-order
+/// Kalman filter of one state's residual under the wave model: the wave force of eq. 3.5
+/// (2 states) through the hull's first-order response (1 state: no wave power at DC), the
+/// drift of eq. 3.6 (a random-walk force d through the hull's first-order
 /// response: v_d' = -v_d / tau + d / M; d starts at zero, as the simulator's) and the white
 /// measurement noise. The gains depend only on the model, so they are computed once for the
 /// log's length; whiten() then turns a residual series into whitened innovations.
@@ -70,8 +71,8 @@ class WaveInnovationFilter {
   double log_det_ratio() const { return log_det_ratio_; }
 
  private:
-  double phi_[4][4] = {};
-  std::vector<std::array<double, 4>> gain_;  // per sample
+  double phi_[5][5] = {};
+  std::vector<std::array<double, 5>> gain_;  // per sample
   std::vector<double> inverse_std_;          // 1 / sqrt(S_k)
   double log_det_ratio_ = 0.0;
 };

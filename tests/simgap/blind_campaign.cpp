@@ -80,3 +80,34 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
   EXPECT_GE(pct(params_ok, params_total), 95.0);
   EXPECT_GE(pct(gap_ok, gap_total), 95.0);
 }
+
+TEST(BlindCampaign, SimulatorMadeLogs) {
+  // Logs made by the project's simulator (RK4, its delay queue, world force, current, noise):
+  // the workflow did not make these itself.
+  const auto vessel = usv::model::load_vessel(blind::kVesselFile);
+  const int cases = env_int("SIMGAP_BLIND_SIM_CASES", 42);
+  const double duration = env_int("SIMGAP_BLIND_DURATION_S", 900);
+  std::map<std::string, std::map<std::string, int>> confusion;
+  int right = 0, params_ok = 0, named_right = 0;
+  for (int i = 0; i < cases; ++i) {
+    const blind::SimCase c = blind::make_sim_case(3, i, duration);
+    const blind::Outcome out = blind::run_sim_case(vessel, c);
+    right += out.right ? 1 : 0;
+    if (out.right && !c.hidden.empty()) {
+      ++named_right;
+      params_ok += out.params_ok ? 1 : 0;
+    }
+    confusion[out.truth][out.right ? "right" : out.named]++;
+    std::printf("sim case %3d hidden %-30s named %-30s %s%s\n", i, out.truth.c_str(),
+                out.named.c_str(), out.params_ok ? "" : "params off:", out.param_detail.c_str());
+    std::fflush(stdout);
+  }
+  std::printf("\nSimulator-made logs, confusion (hidden -> named):\n");
+  for (const auto& [truth, row] : confusion) {
+    std::printf("  %-30s", truth.c_str());
+    for (const auto& [named, count] : row) std::printf(" %s:%d", named.c_str(), count);
+    std::printf("\n");
+  }
+  std::printf("right %d/%d, params within tolerance %d/%d\n", right, cases, params_ok, named_right);
+  EXPECT_GE(100.0 * right / cases, 90.0);
+}

@@ -56,8 +56,11 @@ inline std::string join(std::vector<EffectKind> kinds) {
 /// bias of its kind (a small component of a vector is judged against the vector's size).
 /// With `strict` false, the waves' damping and gain get the looser tolerances a single log
 /// supports (35 % and 15 %: the peak's width is poorly determined by a few hundred cycles).
+/// With `interval` given (waves hidden too: the log then pins parameters less tightly), a
+/// parameter whose hidden value lies inside the workflow's own 95 % interval also counts.
 inline bool params_within(EffectKind kind, const EffectSet& truth, const EffectSet& fit,
-                          std::string& detail, bool strict = true) {
+                          std::string& detail, bool strict = true,
+                          const PublicParams* interval = nullptr) {
   const PublicParams t = public_params(truth, kind, {});
   const PublicParams f = public_params(fit, kind, {});
   bool ok = true;
@@ -80,7 +83,9 @@ inline bool params_within(EffectKind kind, const EffectSet& truth, const EffectS
                                                   std::abs(truth.velocity_bias.y()));
       tolerance = 0.1 * scale;
     }
-    if (error > tolerance) {
+    const bool inside = interval != nullptr && i < interval->values.size() &&
+                        t.values[i] >= interval->ci_low[i] && t.values[i] <= interval->ci_high[i];
+    if (error > tolerance && !inside) {
       ok = false;
       detail +=
           " " + name + " " + std::to_string(f.values[i]) + " vs " + std::to_string(t.values[i]);
@@ -134,9 +139,14 @@ inline Outcome run_case(const model::VesselParams& vessel, const Case& c) {
                                : (id.verdict == "effects_found" && join(named) == out.truth);
   if (out.right) {
     std::string strict_detail;
+    const bool waves =
+        std::find(c.hidden.begin(), c.hidden.end(), EffectKind::kWaves) != c.hidden.end();
     for (EffectKind kind : c.hidden) {
+      const PublicParams* interval = nullptr;
+      for (const auto& e : id.effects)
+        if (e.kind == kind && waves && kind != EffectKind::kWaves) interval = &e.params;
       out.params_ok =
-          params_within(kind, truth, id.fitted, out.param_detail, false) && out.params_ok;
+          params_within(kind, truth, id.fitted, out.param_detail, false, interval) && out.params_ok;
       out.params_strict =
           params_within(kind, truth, id.fitted, strict_detail, true) && out.params_strict;
     }
@@ -145,6 +155,13 @@ inline Outcome run_case(const model::VesselParams& vessel, const Case& c) {
       std::find(c.hidden.begin(), c.hidden.end(), EffectKind::kWaves) == c.hidden.end();
   out.gap_ratio = gap_ratio(vessel, log, id.fitted);
   return out;
+}
+
+/// Waves are judged on full-length logs (900 s, like the sample logs): the peak's width, and
+/// so the damping, needs a few hundred wave cycles.
+inline void with_wave_length(Case& c) {
+  if (std::find(c.hidden.begin(), c.hidden.end(), EffectKind::kWaves) != c.hidden.end())
+    c.duration_s = std::max(c.duration_s, 900.0);
 }
 
 /// Case i of a campaign: nulls, singles cycling through the library, pairs of distinct kinds.
@@ -156,6 +173,7 @@ inline Case make_case(std::uint64_t campaign_seed, int index, int nulls, int sin
   if (index < nulls) return c;
   if (index < nulls + singles) {
     c.hidden = {kHideable[static_cast<std::size_t>(index - nulls) % kHideable.size()]};
+    with_wave_length(c);
     return c;
   }
   core::RandomStream pick(c.seed, 5);
@@ -165,6 +183,7 @@ inline Case make_case(std::uint64_t campaign_seed, int index, int nulls, int sin
       static_cast<std::size_t>(pick.uniform(0.0, static_cast<double>(kinds - 1))) % (kinds - 1);
   if (b >= a) ++b;
   c.hidden = {kHideable[a], kHideable[b]};
+  with_wave_length(c);
   return c;
 }
 
