@@ -43,8 +43,19 @@ void BM_SimGap900sHiddenPair(benchmark::State& state) {
   draw_effect(truth, EffectKind::kActuatorLag, random);
   analyse_log(state, simulate_log(vessel, schedule, truth, options, random));
 }
+void BM_SimGap900sWavesAndDelay(benchmark::State& state) {
+  const auto vessel = usv::model::load_vessel(kSource + "/config/vessel/odin_stinger.yaml");
+  GeneratorOptions options;
+  usv::core::RandomStream random(6, 1);
+  const Log schedule = demand_schedule(options, random);
+  EffectSet truth;
+  draw_effect(truth, EffectKind::kWaves, random);
+  draw_effect(truth, EffectKind::kActuatorDelay, random);
+  analyse_log(state, simulate_log(vessel, schedule, truth, options, random));
+}
 }  // namespace
 
+BENCHMARK(BM_SimGap900sWavesAndDelay)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK(BM_SimGap900sDelaySample)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK(BM_SimGap900sNullSample)->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK(BM_SimGap900sHiddenPair)->Unit(benchmark::kSecond)->Iterations(3);
