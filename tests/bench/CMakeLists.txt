@@ -20,3 +20,5 @@ usv_benchmark(bench_simulator SOURCES bench_simulator.cpp DEPS usv_sim)
 usv_benchmark(bench_dds SOURCES bench_dds.cpp DEPS usv_dds)
 # Planning time percentiles of the initial-phase planner.
 usv_benchmark(bench_planner SOURCES bench_planner.cpp DEPS usv_planner usv_model)
+# Sim-vs-measured workflow on a 900 s log (target <= 10 s).
+usv_benchmark(bench_simgap SOURCES bench_simgap.cpp DEPS usv_simgap)
