@@ -228,6 +228,21 @@ void declare(config::Schema& s, CurrentParams& p) {
   s.number("speed_ms", p.speed_ms, 0.2, {0.0, 5.0}, "m/s", "current speed over ground");
   s.number("direction_deg", p.direction_deg, 45.0, {-360.0, 360.0}, "deg",
            "NED direction the water flows toward, clockwise from north");
+  s.flag("measured_relative", p.measured_relative, false,
+         "navigation reports velocities through the water (a log speed), not over ground");
+}
+
+void declare(config::Schema& s, ActuatorLagParams& p) {
+  s.flag("enabled", p.enabled, false, "switch the first-order jet lag on");
+  s.number("time_constant_s", p.time_constant_s, 0.5, {0.001, 10.0}, "s",
+           "time constant of the jets' first-order response to the active demand");
+}
+
+void declare(config::Schema& s, VelocityBiasParams& p) {
+  s.flag("enabled", p.enabled, false, "switch the constant velocity measurement bias on");
+  s.number("u", p.u_ms, 0.0, {-1.0, 1.0}, "m/s", "bias of the measured surge speed");
+  s.number("v", p.v_ms, 0.0, {-1.0, 1.0}, "m/s", "bias of the measured sway speed");
+  s.number("r", p.r_rads, 0.0, {-0.5, 0.5}, "rad/s", "bias of the measured yaw rate");
 }
 
 Vector3 current_velocity_ned(const CurrentParams& p) {

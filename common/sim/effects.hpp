@@ -213,11 +213,33 @@ class WorldForce {
 // current (beyond the thesis)
 struct CurrentParams {
   bool enabled = false;
-  double speed_ms = 0.2;        // water speed over ground
-  double direction_deg = 45.0;  // NED direction the water flows toward, cw from north
+  double speed_ms = 0.2;           // water speed over ground
+  double direction_deg = 45.0;     // NED direction the water flows toward, cw from north
+  bool measured_relative = false;  // navigation velocities through the water, not over ground
 };
 void declare(config::Schema& schema, CurrentParams& params);
 /// The current's velocity in NED [north m/s, east m/s]; zero when disabled.
 Vector3 current_velocity_ned(const CurrentParams& params);
+
+// ---------------------------------------------------------------------------------------------
+// actuator_lag (a candidate of the sim-vs-measured workflow): a first-order response of the
+// jets to the active demand, tau_jet_dot = (tau_active - tau_jet) / T, integrated exactly at
+// the internal step. Comes after the delay queue and algorithm 1.
+struct ActuatorLagParams {
+  bool enabled = false;
+  double time_constant_s = 0.5;
+};
+void declare(config::Schema& schema, ActuatorLagParams& params);
+
+// ---------------------------------------------------------------------------------------------
+// velocity_bias (a candidate of the sim-vs-measured workflow): a constant bias of the
+// measured BODY velocities (the bias of eq. 3.4 held constant, as a miscalibrated sensor).
+struct VelocityBiasParams {
+  bool enabled = false;
+  double u_ms = 0.0;
+  double v_ms = 0.0;
+  double r_rads = 0.0;
+};
+void declare(config::Schema& schema, VelocityBiasParams& params);
 
 }  // namespace usv::sim

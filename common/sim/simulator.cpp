@@ -34,7 +34,9 @@ void declare(config::Schema& s, SimParams& p) {
   });
   s.group("actuator_delay", p.actuator_delay, "demand delay queue (thesis 3.1.2)");
   s.group("actuator_transient", p.actuator_transient, "jet transient response (algorithm 1)");
+  s.group("actuator_lag", p.actuator_lag, "first-order jet response (sim-gap candidate)");
   s.group("measurement_noise", p.measurement_noise, "velocity noise (eq. 3.4, table 3.1)");
+  s.group("velocity_bias", p.velocity_bias, "constant velocity measurement bias (sim-gap)");
   s.group("waves", p.waves, "wave forces (eq. 3.5-3.7, table 3.2)");
   s.group("world_force", p.world_force, "wind and current as one force (eq. 3.8), gusts");
   s.group("current", p.current, "true current as a velocity (beyond the thesis)");
@@ -134,6 +136,7 @@ void Simulator::reset(const Vector3& usv_eta, const Vector3& usv_nu, const core:
   model_fraction_ = -1.0;
   refresh_model();
   active_demand_ = Vector3::Zero();
+  jet_demand_ = Vector3::Zero();
   delay_.reset(Vector3::Zero());
   transient_.reset(Vector3::Zero());
   noise_.reset();
@@ -233,7 +236,13 @@ void Simulator::physics_step(double dt) {
     disturbance += world_force_.body_force(eta_.z());
   }
   disturbance_body_ = disturbance;
-  const Vector3 force = model_.thrust(active_demand_) + disturbance;
+  if (params_.actuator_lag.enabled) {
+    jet_demand_ += (1.0 - std::exp(-dt / params_.actuator_lag.time_constant_s)) *
+                   (active_demand_ - jet_demand_);
+  } else {
+    jet_demand_ = active_demand_;
+  }
+  const Vector3 force = model_.thrust(jet_demand_) + disturbance;
   const Vector3 current = current_velocity_ned(params_.current);
 
   if (integrator_ == Integrator::kEuler) {
@@ -345,7 +354,12 @@ void Simulator::check_contact(const Vector3& tip_before, const core::Pose2D& nos
 void Simulator::take_measurements() {
   navigation_.stamp_ns = now_ns_;
   navigation_.eta = eta_;
-  navigation_.nu = usv_nu();
+  // Over ground (an INS), or through the water when the current's measured_relative is set.
+  navigation_.nu = params_.current.enabled && params_.current.measured_relative ? nu_r_ : usv_nu();
+  if (params_.velocity_bias.enabled) {
+    const VelocityBiasParams& b = params_.velocity_bias;
+    navigation_.nu += Vector3(b.u_ms, b.v_ms, b.r_rads);
+  }
   if (params_.measurement_noise.enabled) navigation_.nu += noise_.sample(params_.io_period_s);
 
   auv_fix_.reset();

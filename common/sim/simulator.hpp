@@ -61,7 +61,9 @@ struct SimParams {
   std::string integrator = "rk4";  // "rk4" or "euler" (the independent reference used Euler)
   ActuatorDelayParams actuator_delay;
   ActuatorTransientParams actuator_transient;
+  ActuatorLagParams actuator_lag;
   MeasurementNoiseParams measurement_noise;
+  VelocityBiasParams velocity_bias;
   WaveParams waves;
   WorldForceParams world_force;
   CurrentParams current;
@@ -106,8 +108,8 @@ class Simulator {
   /// 0 raised, 1 submerged; linear in time while lowering or raising.
   double stinger_fraction() const { return stinger_fraction_; }
   /// The demand the jets actually produce this period (after delay and transient) [%].
-  model::Vector3 active_demand() const { return active_demand_; }
-  JetState jets() const { return jet_state(active_demand_, params_.jets); }
+  model::Vector3 active_demand() const { return jet_demand_; }
+  JetState jets() const { return jet_state(jet_demand_, params_.jets); }
   model::Vector3 stinger_tip_ned() const;
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
   /// Once latched the AUV rides on the Stinger tip.
@@ -149,6 +151,7 @@ class Simulator {
   double stinger_fraction_ = 0.0;
   double model_fraction_ = -1.0;  // fraction model_ was built for
   model::Vector3 active_demand_ = model::Vector3::Zero();
+  model::Vector3 jet_demand_ = model::Vector3::Zero();  // after actuator_lag (= active without)
   model::Vector3 disturbance_body_ = model::Vector3::Zero();
   core::Pose2D auv_nose_;
   model::Vector3 auv_velocity_ned_ = model::Vector3::Zero();  // [north, east, yaw rate]

@@ -393,3 +393,58 @@ TEST(Simulator, ACopyMidRunContinuesIdentically) {
   EXPECT_EQ(original.navigation().nu, copy.navigation().nu);
   EXPECT_EQ(original.auv_nose().x_m, copy.auv_nose().x_m);
 }
+
+TEST(ActuatorLag, JetsFollowTheActiveDemandAsAFirstOrderResponse) {
+  SimParams p;
+  p.actuator_lag.enabled = true;
+  p.actuator_lag.time_constant_s = 0.5;
+  Simulator sim(vessel(), p, 1);
+  sim.reset(Vector3::Zero(), Vector3::Zero(), usv::core::Pose2D{-200.0, 0.0, 0.0});
+  for (int tick = 0; tick < 5; ++tick) sim.step(Vector3(50.0, 0.0, 0.0), StingerCommand::kNone);
+  // After 0.5 s = one time constant: 50 (1 - e^-1), integrated exactly per internal step.
+  EXPECT_NEAR(sim.active_demand().x(), 50.0 * (1.0 - std::exp(-1.0)), 1e-9);
+  for (int tick = 0; tick < 50; ++tick) sim.step(Vector3(50.0, 0.0, 0.0), StingerCommand::kNone);
+  EXPECT_NEAR(sim.active_demand().x(), 50.0, 1e-3);
+}
+
+TEST(ActuatorLag, OffLeavesTheActiveDemandUntouched) {
+  SimParams p;
+  Simulator sim(vessel(), p, 1);
+  sim.reset(Vector3::Zero(), Vector3::Zero(), usv::core::Pose2D{-200.0, 0.0, 0.0});
+  sim.step(Vector3(50.0, -10.0, 20.0), StingerCommand::kNone);
+  EXPECT_EQ(sim.active_demand(), Vector3(50.0, -10.0, 20.0));
+}
+
+TEST(VelocityBias, AddsAConstantToTheMeasuredVelocitiesOnly) {
+  SimParams p;
+  p.velocity_bias.enabled = true;
+  p.velocity_bias.u_ms = 0.03;
+  p.velocity_bias.v_ms = -0.02;
+  p.velocity_bias.r_rads = 0.004;
+  Simulator biased(vessel(), p, 1);
+  Simulator clean(vessel(), SimParams{}, 1);
+  for (Simulator* sim : {&biased, &clean}) {
+    sim->reset(Vector3::Zero(), Vector3(1.0, 0.0, 0.0), usv::core::Pose2D{-200.0, 0.0, 0.0});
+    for (int tick = 0; tick < 30; ++tick) sim->step(demand_at(tick), StingerCommand::kNone);
+  }
+  EXPECT_EQ(biased.usv_eta(), clean.usv_eta());  // the motion itself is unchanged
+  const Vector3 offset = biased.navigation().nu - clean.navigation().nu;
+  EXPECT_NEAR(offset.x(), 0.03, 1e-12);
+  EXPECT_NEAR(offset.y(), -0.02, 1e-12);
+  EXPECT_NEAR(offset.z(), 0.004, 1e-12);
+}
+
+TEST(Current, MeasuredThroughTheWaterReportsTheRelativeVelocity) {
+  SimParams p;
+  p.current.enabled = true;
+  p.current.speed_ms = 0.3;
+  p.current.direction_deg = 90.0;  // flows east
+  p.current.measured_relative = true;
+  Simulator sim(vessel(), p, 1);
+  // Heading north, drifting east with the water (reset takes the velocity over ground):
+  // through the water the USV is at rest, and stays so without demands.
+  sim.reset(Vector3::Zero(), Vector3(0.0, 0.3, 0.0), usv::core::Pose2D{-200.0, 0.0, 0.0});
+  for (int tick = 0; tick < 20; ++tick) sim.step(Vector3::Zero(), StingerCommand::kNone);
+  EXPECT_NEAR(sim.navigation().nu.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.usv_nu().y(), 0.3, 1e-9);  // over ground it drifts east at 0.3 m/s
+}

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sim/replay.hpp"
+#include "sim/simulator.hpp"
 #include "simgap/identify.hpp"
 #include "simgap/output.hpp"
 
@@ -157,4 +158,36 @@ TEST(Tool, WrittenFilesLoadInTheSimulatorAndReproduceTheDelaySample) {
   EXPECT_GT(bare.max_position_error_m, 5.0);
   EXPECT_LT(gap.max_position_error_m, 0.5);
   EXPECT_LT(gap.velocity_rms.x(), 0.012);
+}
+
+// Every effect the workflow can name is written in a form the simulator loads, with the
+// values the simulator uses.
+TEST(SimGapOutput, EffectsFileOfEveryCandidateLoadsInTheSimulator) {
+  usv::simgap::EffectSet effects;
+  effects.delay_s = 0.5;
+  effects.lag_time_constant_s = 0.35;
+  effects.world_force_north_N = 100.0;
+  effects.world_force_east_N = 0.0;
+  effects.current_north_ms = 0.0;
+  effects.current_east_ms = 0.25;
+  effects.current_measured_relative = true;
+  effects.velocity_bias = usv::model::Vector3(0.02, -0.01, 0.003);
+  const std::string path = testing::TempDir() + "/every_candidate_effects.yaml";
+  usv::simgap::write_text(
+      path, usv::simgap::effects_yaml(effects, usv::model::Vector3(0.01, 0.01, 0.002)));
+  const usv::sim::SimParams params = usv::sim::load_sim_params(path);
+  EXPECT_TRUE(params.actuator_delay.enabled);
+  EXPECT_NEAR(params.actuator_delay.delay_s, 0.4, 1e-9);  // N + 1 ticks in effect = 0.5 s
+  EXPECT_TRUE(params.actuator_lag.enabled);
+  EXPECT_NEAR(params.actuator_lag.time_constant_s, 0.35, 1e-9);
+  EXPECT_TRUE(params.world_force.enabled);
+  EXPECT_NEAR(params.world_force.force_N, 100.0, 1e-9);
+  EXPECT_TRUE(params.current.enabled);
+  EXPECT_TRUE(params.current.measured_relative);
+  EXPECT_NEAR(params.current.speed_ms, 0.25, 1e-9);
+  EXPECT_NEAR(params.current.direction_deg, 90.0, 1e-6);
+  EXPECT_TRUE(params.velocity_bias.enabled);
+  EXPECT_NEAR(params.velocity_bias.u_ms, 0.02, 1e-12);
+  EXPECT_NEAR(params.velocity_bias.v_ms, -0.01, 1e-12);
+  EXPECT_NEAR(params.velocity_bias.r_rads, 0.003, 1e-12);
 }
