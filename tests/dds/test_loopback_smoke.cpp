@@ -14,75 +14,15 @@
 #include <vector>
 
 #include "dds/domain.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
+using usv::test::Process;
 
 const std::string kSmoke = std::string(USV_BINARY_DIR) + "/bin/usv-dds-smoke";
 const std::string kQos = std::string(USV_SOURCE_DIR) + "/config/qos/usv_qos.xml";
-
-/// A child process whose stdout is collected by a reader thread.
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    int fds[2];
-    if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::dup2(fds[1], STDOUT_FILENO);
-      ::close(fds[0]);
-      ::close(fds[1]);
-      std::vector<char*> argv;
-      for (auto& arg : args) argv.push_back(arg.data());
-      argv.push_back(nullptr);
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    reader_ = std::thread([this, fd = fds[0]] {
-      char buffer[4096];
-      ssize_t got = 0;
-      while ((got = ::read(fd, buffer, sizeof buffer)) > 0) output_.append(buffer, got);
-      ::close(fd);
-    });
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      wait(5s);
-    }
-    if (reader_.joinable()) reader_.join();
-  }
-  void signal(int number) { ::kill(pid_, number); }
-  /// Exit code, or -1 if it has not exited within `timeout` (then it is killed).
-  int wait(std::chrono::milliseconds timeout) {
-    const auto give_up = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (::waitpid(pid_, &status, WNOHANG) == 0) {
-      if (std::chrono::steady_clock::now() > give_up) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status, 0);
-        exited_ = true;
-        return -1;
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    exited_ = true;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  /// All output; call after wait().
-  std::string output() {
-    if (reader_.joinable()) reader_.join();
-    return output_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  std::thread reader_;
-  std::string output_;
-};
 
 std::vector<std::string> smoke_args(const std::string& role, int domain,
                                     std::vector<std::string> extra) {
@@ -124,12 +64,12 @@ long accepted_of(const std::string& event_line) {
 
 TEST(LoopbackSmoke, ReceiverCountsTheDeadlineMissOfAHalfSecondPauseAndRecovers) {
   const int domain = usv::dds::domain_id_for_this_process();
-  Child subscriber(
+  Process subscriber(
       smoke_args("sub", domain,
                  {"--duration", "30", "--exit-after-recovery", "5", "--startup-timeout", "20"}));
-  Child publisher(smoke_args("pub", domain,
-                             {"--duration", "3", "--rate", "10", "--pause-at", "1.0", "--pause",
-                              "0.5", "--startup-timeout", "20"}));
+  Process publisher(smoke_args("pub", domain,
+                               {"--duration", "3", "--rate", "10", "--pause-at", "1.0", "--pause",
+                                "0.5", "--startup-timeout", "20"}));
   const int publisher_exit = publisher.wait(40s);
   const int subscriber_exit = subscriber.wait(40s);
   const std::string sub_output = subscriber.output();
@@ -161,7 +101,7 @@ TEST(LoopbackSmoke, ReceiverCountsTheDeadlineMissOfAHalfSecondPauseAndRecovers) 
 
 TEST(LoopbackSmoke, SigintStopsTheReceiverCleanly) {
   const int domain = usv::dds::domain_id_for_this_process();
-  Child subscriber(smoke_args("sub", domain, {"--duration", "60", "--startup-timeout", "60"}));
+  Process subscriber(smoke_args("sub", domain, {"--duration", "60", "--startup-timeout", "60"}));
   std::this_thread::sleep_for(1s);
   const auto sent = std::chrono::steady_clock::now();
   subscriber.signal(SIGINT);
@@ -174,7 +114,7 @@ TEST(LoopbackSmoke, SigintStopsTheReceiverCleanly) {
 
 TEST(LoopbackSmoke, AReceiverThatNeverGetsASampleTimesOutAtStartup) {
   const int domain = usv::dds::domain_id_for_this_process();
-  Child subscriber(smoke_args("sub", domain, {"--duration", "20", "--startup-timeout", "0.5"}));
+  Process subscriber(smoke_args("sub", domain, {"--duration", "20", "--startup-timeout", "0.5"}));
   const auto start = std::chrono::steady_clock::now();
   const int exit_code = subscriber.wait(15s);
   const std::string output = subscriber.output();
@@ -184,7 +124,7 @@ TEST(LoopbackSmoke, AReceiverThatNeverGetsASampleTimesOutAtStartup) {
 }
 
 TEST(LoopbackSmoke, SmokeToolAnswersHelp) {
-  Child help({kSmoke, "--help"});
+  Process help({kSmoke, "--help"});
   EXPECT_EQ(help.wait(10s), 0);
   EXPECT_NE(help.output().find("Usage: usv-dds-smoke"), std::string::npos);
 }

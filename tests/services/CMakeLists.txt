@@ -1,7 +1,8 @@
 # Integration tests of the process stack over loopback DDS (each test process on its own DDS
 # domain). They drive the executables in build/bin.
 add_library(usv_stack_test_support STATIC stack_support.cpp)
-target_include_directories(usv_stack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(usv_stack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                         ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(usv_stack_test_support PUBLIC usv_adapter usv_mcap PRIVATE usv_warnings)
 target_compile_definitions(usv_stack_test_support PUBLIC USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                          USV_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -15,8 +16,9 @@ usv_test(test_stack_faults SOURCES test_stack_faults.cpp DEPS usv_stack_test_sup
 add_dependencies(test_stack_faults usv-stack)
 
 # Real time: takes a minute and more by design; in the default run (label slow, not long).
+# It runs alone: another stack test at SCHED_FIFO on the same two cores would steal its ticks.
 usv_test(test_stack_realtime SOURCES test_stack_realtime.cpp DEPS usv_stack_test_support
-         LABELS "integration;slow" TIMEOUT 150)
+         LABELS "integration;slow" TIMEOUT 150 RUN_SERIAL)
 add_dependencies(test_stack_realtime usv-stack)
 
 usv_test(test_jet_gateway SOURCES test_jet_gateway.cpp DEPS usv_stack_test_support
