@@ -29,12 +29,17 @@ endforeach()
 
 # One fastddsgen run for all files (one JVM start); rerun when any IDL file changes. It
 # writes into a staging folder; only files whose content changed are copied over, so that
-# editing one IDL file does not recompile the code generated from the others.
+# editing one IDL file does not recompile the code generated from the others. Its own temporary
+# folder: fastddsgen's preprocessed files in the shared /tmp collide when two build trees
+# generate at the same time (the run then fails with an empty-input parse error).
+set(USV_IDL_TEMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
 add_custom_command(
   OUTPUT ${USV_IDL_GEN_SOURCES} ${USV_IDL_GEN_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${USV_IDL_STAGING_DIR}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${USV_IDL_STAGING_DIR} ${USV_IDL_GEN_DIR}
-  COMMAND ${FASTDDSGEN_EXE} -replace -d ${USV_IDL_STAGING_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
+          ${USV_IDL_TEMP_DIR}
+  COMMAND ${FASTDDSGEN_EXE} -replace -t ${USV_IDL_TEMP_DIR} -d ${USV_IDL_STAGING_DIR} -I
+          ${CMAKE_CURRENT_SOURCE_DIR}
           ${USV_IDL_FILES}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${USV_IDL_STAGED_FILES} ${USV_IDL_GEN_DIR}/
   DEPENDS ${USV_IDL_FILES}

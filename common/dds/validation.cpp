@@ -134,18 +134,27 @@ std::string invalid_reason(const msg::AuvState& s) {
 
 std::string invalid_reason(const msg::PlannedPath& s) {
   Check check;
-  check.finite("length_m", s.length_m()).bounded("waypoints", s.waypoints().size(), 512);
+  check.finite("length_m", s.length_m())
+      .bounded("waypoints", s.waypoints().size(), 512)
+      .bounded("dense_path", s.dense_path().size(), 2048);
   for (const auto& waypoint : s.waypoints()) {
     check.finite({{"waypoints.x_m", waypoint.x_m()},
                   {"waypoints.y_m", waypoint.y_m()},
                   {"waypoints.heading_rad", waypoint.heading_rad()}});
+  }
+  for (const auto& waypoint : s.dense_path()) {
+    check.finite({{"dense_path.x_m", waypoint.x_m()},
+                  {"dense_path.y_m", waypoint.y_m()},
+                  {"dense_path.heading_rad", waypoint.heading_rad()}});
   }
   return check.reason();
 }
 
 std::string invalid_reason(const msg::MissionState& s) {
   Check check;
-  check.enumerated("phase", s.phase(), msg::SAFE_STOP).bounds(s.bounds());
+  check.enumerated("phase", s.phase(), msg::SAFE_STOP)
+      .bounds(s.bounds())
+      .holds("plan_request_ns is below -1", s.plan_request_ns() >= -1);
   return check.reason();
 }
 

@@ -118,6 +118,7 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
         out.phase == mission::Phase::kTransit) {
       mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
       replan.requested(nav.stamp_ns, input.auv.nose);
+      ++result.plans;
     } else if (setup.planner && sp.zone_waypoints && input.auv.valid &&
                out.phase == mission::Phase::kTransit &&
                replan.decide(nav.stamp_ns, eta, input.auv.nose, followed).replan) {
@@ -125,6 +126,7 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
       // (the planner service does this off the loop; in lockstep the clock waits).
       mission.set_path(zone_path(setup, eta, input.auv.nose, &followed));
       replan.requested(nav.stamp_ns, input.auv.nose);
+      ++result.plans;
     }
     const control::ControllerOutput control = controller.step(out.reference, state, nav.stamp_ns);
     gateway.receive(control.demand_pct, out.reference.limits, nav.stamp_ns);

@@ -47,6 +47,7 @@ struct RunResult {
   std::string final_phase;
   std::vector<ContactRecord> contacts;
   std::vector<TransitionRecord> transitions;
+  int plans = 0;  // initial-phase paths planned: on entering TRANSIT, and the replans
   double max_abs_demand_pct = 0.0;          // largest |demand| sent, any axis
   double near_auv_above_idle_s = 0.0;       // jets above idle within 10 m of the AUV (2.1.2)
   double near_auv_wash_toward_auv_s = 0.0;  // ... with their stream pointing at the AUV

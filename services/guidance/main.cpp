@@ -2,7 +2,10 @@
 // On each nav/state sample k it pairs auv/state k, takes the newest stinger/state and plan,
 // runs mission::GuidanceMission::step() once, and publishes the controller's reference
 // (guidance/reference), the Stinger command on a change (stinger/command) and the mission
-// state on every phase change and at 1 Hz (mission/state).
+// state on every phase change, on every plan request and at 1 Hz (mission/state).
+// Plans are requested as in the lockstep runner: on entering TRANSIT, and, with the OMPL
+// planner, whenever planner::ReplanPolicy says the AUV has moved or turned or the USV is off
+// the path; the planner service answers the request of that tick.
 #include <optional>
 #include <string>
 
@@ -10,6 +13,7 @@
 #include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "mission/guidance_mission.hpp"
+#include "planner/replan.hpp"
 
 namespace usv {
 namespace {
@@ -40,7 +44,11 @@ int run(const adapter::ServiceOptions& options) {
   service.publish_health();
 
   double stinger_fraction = 0.0;
-  core::TimeNs plan_request_ns = -1;  // the TRANSIT entry a plan is wanted for
+  core::TimeNs plan_request_ns = -1;  // the tick a plan is wanted for (TRANSIT entry, replan)
+  planner::ReplanPolicy replan(config.setup.planner
+                                   ? config.setup.planner->params().replan
+                                   : config::default_params<planner::ReplanParams>());
+  std::vector<core::Pose2D> followed;  // the planner's dense path, for the replan policy
   std::uint32_t applied_plan_id = 0;
   core::TimeNs applied_plan_for_ns = -1;
   std::optional<mission::StingerCommand> last_stinger;
@@ -57,6 +65,10 @@ int run(const adapter::ServiceOptions& options) {
         path.push_back(core::Pose2D{w.x_m(), w.y_m(), w.heading_rad()});
       }
       mission.set_path(path);
+      followed.clear();
+      for (const msg::Waypoint& w : p.dense_path()) {
+        followed.push_back(core::Pose2D{w.x_m(), w.y_m(), w.heading_rad()});
+      }
       applied_plan_id = p.plan_id();
       applied_plan_for_ns = p.stamp_ns();
       service.log("plan " + std::to_string(p.plan_id()) + " applied (" +
@@ -72,6 +84,7 @@ int run(const adapter::ServiceOptions& options) {
     m.max_attempts(static_cast<std::uint32_t>(sp.mission.max_attempts));
     m.reason(last_reason.substr(0, 128));
     m.bounds(adapter::to_msg(limits));
+    m.plan_request_ns(plan_request_ns);
     mission_writer.publish(m);
     last_mission_report_ns = t_ns;
   };
@@ -112,14 +125,29 @@ int run(const adapter::ServiceOptions& options) {
                     mission::phase_name(out.transition->to) + " (attempt " +
                     std::to_string(out.attempt) + "): " + out.transition->reason);
       }
-      if (out.transition || last_mission_report_ns < 0 ||
+      // The same conditions as the lockstep runner (lockstep/runner.cpp): a plan is wanted on
+      // entering TRANSIT, and with the OMPL planner again when the replan policy says so.
+      const bool in_transit =
+          sp.zone_waypoints && input.auv.valid && out.phase == mission::Phase::kTransit;
+      bool plan_wanted = false;
+      if (in_transit && out.plan_requested) {
+        plan_wanted = true;
+      } else if (in_transit && config.setup.planner) {
+        const planner::ReplanDecision decision =
+            replan.decide(t, input.usv.eta, input.auv.nose, followed);
+        if (decision.replan) {
+          plan_wanted = true;
+          service.log("replan requested: " + planner::to_string(decision.reason));
+        }
+      }
+      if (plan_wanted) {
+        plan_request_ns = t;
+        replan.requested(t, input.auv.nose);
+      }
+      if (out.transition || plan_wanted || last_mission_report_ns < 0 ||
           t - last_mission_report_ns >= core::kNsPerSecond) {
         publish_mission(t, out.reference.limits);
       }
-      // The same condition as the lockstep runner: a plan is wanted on entering TRANSIT.
-      const bool plan_wanted = out.plan_requested && sp.zone_waypoints && input.auv.valid &&
-                               out.phase == mission::Phase::kTransit;
-      if (plan_wanted) plan_request_ns = t;
       if (out.stinger != mission::StingerCommand::kNone && out.stinger != last_stinger) {
         msg::StingerCommand c;
         c.stamp_ns(t);

@@ -1,7 +1,9 @@
-// usv-planner: the initial-phase path (plan/path). When guidance enters TRANSIT (mission/state)
-// it plans from the USV pose and the AUV nose of that tick by the zones of figure 4.2
-// (lockstep/initial.hpp, the same function the lockstep runner calls) and publishes the
-// waypoints, stamped with the request's time so that guidance can match plan and request.
+// usv-planner: the initial-phase path (plan/path). When guidance asks for a path (mission/state
+// plan_request_ns: on entering TRANSIT, and on a replan that guidance's ReplanPolicy decided)
+// it plans from the USV pose and the AUV nose of that tick (lockstep/initial.hpp zone_path, the
+// same function the lockstep runner calls: OMPL seeded by the figure 4.2 zones, or the zones)
+// and publishes the waypoints, stamped with the request's tick so that guidance can match plan
+// and request.
 #include <cmath>
 #include <string>
 
@@ -43,8 +45,8 @@ int run(const adapter::ServiceOptions& options) {
     drain();
     for (const msg::MissionState& m : mission.take_all()) {
       if (adapter::from_msg(m.phase()) != mission::Phase::kTransit || !sp.zone_waypoints) continue;
-      if (m.phase_since_ns() <= planned_for_ns) continue;
-      const core::TimeNs t = m.phase_since_ns();
+      if (m.plan_request_ns() <= planned_for_ns) continue;
+      const core::TimeNs t = m.plan_request_ns();
       // The USV pose and AUV nose of the tick the request was made on.
       adapter::wait_until(
           service,
@@ -67,7 +69,8 @@ int run(const adapter::ServiceOptions& options) {
       planned_for_ns = t;
       const core::Pose2D usv{n->x_m(), n->y_m(), n->psi_rad()};
       const core::Pose2D nose{a->pose().x_m(), a->pose().y_m(), a->pose().psi_rad()};
-      const std::vector<core::Pose2D> path = lockstep::zone_path(config.setup, usv, nose);
+      std::vector<core::Pose2D> dense;
+      const std::vector<core::Pose2D> path = lockstep::zone_path(config.setup, usv, nose, &dense);
       msg::PlannedPath p;
       p.stamp_ns(t);
       p.plan_id(++plan_id);
@@ -85,6 +88,14 @@ int run(const adapter::ServiceOptions& options) {
         previous = wp;
       }
       p.length_m(length);
+      for (const core::Pose2D& point : dense) {
+        if (p.dense_path().size() >= 2048) break;
+        msg::Waypoint w;
+        w.x_m(point.x_m);
+        w.y_m(point.y_m);
+        w.heading_rad(point.psi_rad);
+        p.dense_path().push_back(w);
+      }
       path_writer.publish(p);
       service.log("plan " + std::to_string(plan_id) + ": " + std::to_string(path.size()) +
                   " waypoints, " + std::to_string(static_cast<int>(length)) + " m");
@@ -101,9 +112,10 @@ int run(const adapter::ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   usv::adapter::ServiceOptions options;
-  usv::cli::ArgParser args("usv-planner",
-                           "Plans the initial-phase path (figure 4.2 zones) when guidance enters "
-                           "TRANSIT; publishes plan/path.");
+  usv::cli::ArgParser args(
+      "usv-planner",
+      "Plans the initial-phase path (OMPL or the figure 4.2 zones) when guidance "
+      "asks (entering TRANSIT, or a replan); publishes plan/path.");
   usv::adapter::add_options(args, options);
   args.epilog("Exit codes: 0 stopped by SIGINT/SIGTERM, 1 cannot start, 2 bad arguments.");
   args.parse_or_exit(argc, argv);

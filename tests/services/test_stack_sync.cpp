@@ -60,14 +60,16 @@ TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
   EXPECT_TRUE(latched);
 }
 
-TEST(StackSync, SameSeedGivesTheLockstepMission) {
-  const lockstep::RunSetup setup = lockstep_setup(kNormal);
-  const std::uint64_t seed = 3;
+/// Runs `scenario` (a file in config/scenarios) with `seed` in lockstep and through the stack in
+/// synchronous mode, and checks that both fly the same mission: the same phase changes at the
+/// same ticks, the same trajectory to round-off, as many plans, no demand outside the bounds.
+void expect_stack_flies_the_lockstep_mission(const std::string& scenario, std::uint64_t seed) {
+  const lockstep::RunSetup setup = lockstep_setup(kConfig + "scenarios/" + scenario + ".yaml");
   std::vector<LockstepTick> ticks;
   const lockstep::RunResult reference = lockstep_run(setup, seed, ticks);
-  const std::string record = recording_path("sync-vs-lockstep");
+  const std::string record = recording_path("sync-vs-lockstep-" + scenario);
   Process stack(
-      stack_command("normal", {"--sync", "--seed", std::to_string(seed), "--record", record}));
+      stack_command(scenario, {"--sync", "--seed", std::to_string(seed), "--record", record}));
   const int code = stack.wait(110s);
   ASSERT_GE(code, 0) << "stack did not finish";
   const Recording recording = read_recording(record);
@@ -88,6 +90,10 @@ TEST(StackSync, SameSeedGivesTheLockstepMission) {
     EXPECT_EQ(mission::phase_name(adapter::from_msg(m.phase())), t.to);
     EXPECT_NEAR(core::to_seconds(m.phase_since_ns()), t.t_s, 1e-6) << t.to;
   }
+  // Every plan the lockstep runner made (TRANSIT entries and replans), the planner service
+  // made for the same ticks.
+  EXPECT_EQ(recording.all<msg::PlannedPath>("plan/path").size(),
+            static_cast<std::size_t>(reference.plans));
 
   // Trajectory: the true pose of each tick against the lockstep's. Not bit-equal: the stack
   // passes positions through geodetic coordinates (GeographicLib, ~1e-9 m round trip) and
@@ -108,13 +114,37 @@ TEST(StackSync, SameSeedGivesTheLockstepMission) {
                                                              truth.usv_eta().psi_rad()))));
     ++compared;
   }
-  std::printf("compared %zu ticks: worst position difference %.3g m, heading %.3g deg\n", compared,
-              worst_m, worst_deg);
+  std::printf(
+      "%s seed %llu: %d plans, compared %zu ticks: worst position difference %.3g m, "
+      "heading %.3g deg\n",
+      scenario.c_str(), static_cast<unsigned long long>(seed), reference.plans, compared, worst_m,
+      worst_deg);
   EXPECT_GT(compared, ticks.size() * 9 / 10);
-  EXPECT_LT(worst_m, 1e-6);
+  const std::string out = stack.output();
+  EXPECT_LT(worst_m, 1e-6) << out.substr(out.size() > 6000 ? out.size() - 6000 : 0);
   EXPECT_LT(worst_deg, 1e-5);
   std::size_t checked = 0;
   EXPECT_EQ(demands_outside_bounds(recording, checked), "");
+}
+
+TEST(StackSync, SameSeedGivesTheLockstepMission) {
+  expect_stack_flies_the_lockstep_mission("normal", 3);
+}
+
+// With the OMPL planner the lockstep runner replans when the AUV drifts or turns or the USV
+// is off the path; guidance's replan policy and the planner service must do the same.
+TEST(StackSync, OmplPlannerReplansAsInLockstep) {
+  const lockstep::RunSetup setup = lockstep_setup(kConfig + "scenarios/normal_ompl.yaml");
+  // A seed whose mission replans at least once (more plans than TRANSIT entries).
+  std::uint64_t seed = 0;
+  for (std::uint64_t candidate = 1; candidate <= 30 && seed == 0; ++candidate) {
+    const lockstep::RunResult r = lockstep::run_mission(setup, candidate);
+    int transit_entries = 0;
+    for (const auto& t : r.transitions) transit_entries += t.to == "TRANSIT" ? 1 : 0;
+    if (r.plans > transit_entries) seed = candidate;
+  }
+  ASSERT_NE(seed, 0u) << "no seed in 1..30 replans in lockstep";
+  expect_stack_flies_the_lockstep_mission("normal_ompl", seed);
 }
 
 }  // namespace
