@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   std::string out_path;
   std::string effects_path;
   std::string stinger_mode = "direct";
+  std::string initial_velocity = "pose";
   int seed = 1;
   bool compare = false;
   bool help_params = false;
@@ -32,6 +33,11 @@ int main(int argc, char** argv) {
   args.option("--stinger", stinger_mode,
               "direct: the Stinger column switches the model at once; commanded: its changes "
               "lower/raise the Stinger over the vessel file's durations",
+              "MODE");
+  args.option("--initial-velocity", initial_velocity,
+              "pose: from the first rows' noise-free poses (smooth motion assumed); measured: "
+              "the first row's velocities (exact for a noise-free log, e.g. a recording that "
+              "starts at rest)",
               "MODE");
   args.option("--seed", seed, "seed of the random effects", "N");
   args.flag("--compare", compare, "print the velocity RMS and position gaps to the input log");
@@ -63,6 +69,11 @@ int main(int argc, char** argv) {
               << "'\n";
     return 2;
   }
+  if (initial_velocity != "pose" && initial_velocity != "measured") {
+    std::cerr << "usv-replay: --initial-velocity must be 'pose' or 'measured', not '"
+              << initial_velocity << "'\n";
+    return 2;
+  }
   if (seed < 0) {
     std::cerr << "usv-replay: --seed must be non-negative\n";
     return 2;
@@ -73,6 +84,8 @@ int main(int argc, char** argv) {
     const std::vector<sim::LogRow> log = sim::read_log_csv(log_path);
     sim::ReplayOptions options;
     options.seed = static_cast<std::uint64_t>(seed);
+    options.initial_velocity = initial_velocity == "pose" ? sim::InitialVelocity::kFromPose
+                                                          : sim::InitialVelocity::kMeasured;
     options.stinger =
         stinger_mode == "direct" ? sim::StingerReplay::kDirect : sim::StingerReplay::kCommanded;
     const std::vector<sim::LogRow> simulated = sim::replay_log(vessel, params, log, options);

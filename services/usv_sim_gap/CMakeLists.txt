@@ -1,1 +1,1 @@
-usv_executable(usv-sim-gap SOURCES main.cpp report.cpp DEPS usv_simgap usv_cli usv_config)
+usv_executable(usv-sim-gap SOURCES main.cpp report.cpp DEPS usv_simgap usv_simgap_export usv_cli usv_config)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "adapter/simgap_export.hpp"
 #include "cli/args.hpp"
 #include "config/schema.hpp"
 #include "model/vessel_model.hpp"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
                       "report the gap before and after.");
   args.option("--model", model_path, "vessel model YAML (config/vessel/*.yaml)", "FILE", true);
   args.option("--log", log_path,
-              "log CSV: t,x,y,psi,u,v,r,tau_x,tau_y,tau_n,stinger (MCAP recordings: not yet)",
+              "log: CSV (t,x,y,psi,u,v,r,tau_x,tau_y,tau_n,stinger) or a recording of the stack "
+              "(MCAP, detected by its magic)",
               "FILE", true);
   args.option("--out", out_dir, "output directory (report.html, figures, model/effects files)",
               "DIR", true);
@@ -78,12 +80,23 @@ int main(int argc, char** argv) {
   try {
     vessel = model::load_vessel(model_path);
     if (!effects_path.empty()) base = simgap::load_effects_file(effects_path);
-    log = simgap::read_log(log_path);
+    if (adapter::is_mcap_file(log_path)) {
+      // A recording of the stack: its navigation, the demands in effect at the jets and the
+      // Stinger (state column: this workflow switches the model by the column directly).
+      adapter::SimgapExportOptions recording_options;
+      recording_options.stinger = adapter::StingerColumn::kState;
+      log = adapter::to_simgap_log(adapter::read_recording(log_path), recording_options);
+    } else {
+      log = simgap::read_log(log_path);
+    }
   } catch (const config::ConfigError& e) {
     std::cerr << "usv-sim-gap: " << e.what() << "\n";
     return 1;
   } catch (const simgap::LogError& e) {
     std::cerr << "usv-sim-gap: " << e.what() << "\n";
+    return 1;
+  } catch (const std::runtime_error& e) {  // a damaged recording
+    std::cerr << "usv-sim-gap: " << log_path << ": " << e.what() << "\n";
     return 1;
   }
   try {
