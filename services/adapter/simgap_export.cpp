@@ -36,6 +36,37 @@ class StampCursor {
   std::size_t next_ = 0;
 };
 
+/// The gateway's outputs (jet/thrust_demand) by stamp. Its fresh answer to a tick (source_seq
+/// != 0) is what the jets act on; watchdog repeats (source_seq 0) that carry the same stamp
+/// after it are passed over (the simulator in sync mode takes the fresh answer and steps; the
+/// repeats it takes later are superseded by the next fresh answer). Without a fresh answer to
+/// the tick (a stalled chain, a trip), the newest output stamped up to it acts.
+class DemandCursor {
+ public:
+  explicit DemandCursor(std::vector<msg::ThrustDemand> samples) : samples_(std::move(samples)) {
+    std::stable_sort(samples_.begin(), samples_.end(),
+                     [](const msg::ThrustDemand& a, const msg::ThrustDemand& b) {
+                       return a.stamp_ns() < b.stamp_ns();
+                     });
+  }
+  bool empty() const { return samples_.empty(); }
+  /// The demand acting from the tick after `tick_ns` (the answer to tick `tick_ns`); nullptr
+  /// before the first output. Ticks must not decrease.
+  const msg::ThrustDemand* acting(std::int64_t tick_ns) {
+    while (next_ < samples_.size() && samples_[next_].stamp_ns() <= tick_ns) ++next_;
+    if (next_ == 0) return nullptr;
+    // Outputs stamped tick_ns end at next_ - 1; the last fresh one among them wins.
+    for (std::size_t i = next_; i-- > 0 && samples_[i].stamp_ns() == tick_ns;) {
+      if (samples_[i].source_seq() != 0) return &samples_[i];
+    }
+    return &samples_[next_ - 1];
+  }
+
+ private:
+  std::vector<msg::ThrustDemand> samples_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace
 
 simgap::Log to_simgap_log(const Recording& recording, const SimgapExportOptions& options,
@@ -63,8 +94,7 @@ simgap::Log to_simgap_log(const Recording& recording, const SimgapExportOptions&
   origin.height_m = 0.0;
   const geodesy::LocalNed frame(origin);
 
-  StampCursor<msg::ThrustDemand> demands(
-      recording.all<msg::ThrustDemand>(dds::topics::kJetThrustDemand.name));
+  DemandCursor demands(recording.all<msg::ThrustDemand>(dds::topics::kJetThrustDemand.name));
   StampCursor<msg::StingerCommand> commands(
       recording.all<msg::StingerCommand>(dds::topics::kStingerCommand.name));
   StampCursor<msg::StingerState> stinger_states(
@@ -94,7 +124,7 @@ simgap::Log to_simgap_log(const Recording& recording, const SimgapExportOptions&
     // The demand and the command acting over [t_k, t_(k+1)): stamped before t_(k+1-L).
     const std::int64_t acted_limit = n.stamp_ns() + (1 - options.chain_latency_ticks) * period_ns;
     model::Vector3 demand = model::Vector3::Zero();
-    if (const msg::ThrustDemand* d = demands.newest_before(acted_limit)) {
+    if (const msg::ThrustDemand* d = demands.acting(acted_limit - period_ns)) {
       demand = model::Vector3(d->surge_pct(), d->sway_pct(), d->yaw_pct());
     } else {
       ++rows_without_demand;

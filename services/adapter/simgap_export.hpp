@@ -6,11 +6,13 @@
 // Row k, at the stamp t_k of the k-th sim/nav_raw sample (t relative to the first row):
 //   x, y    nav_raw's latitude/longitude in the local NED frame of nav/state's origin
 //   psi     nav_raw's heading; u, v, r its BODY velocities as measured (not low-passed)
-//   tau     the jet/thrust_demand in effect at the jets over [t_k, t_(k+1)): the newest one
-//           stamped before t_(k+1-L), L = chain_latency_ticks. In the simulation stack L = 1:
-//           what the chain makes from sample k acts from tick k+1 (DESIGN.md section 2; the
-//           simulator holds the gateway's answer to tick k-1 for step k). On a vessel whose
-//           jets act on receipt, L = 0.
+//   tau     the jet/thrust_demand in effect at the jets over [t_k, t_(k+1)): the gateway's
+//           answer to tick k-L, L = chain_latency_ticks, i.e. its fresh output (source_seq
+//           != 0) stamped t_(k-L), or when the chain gave none (stall, trip) its newest output
+//           stamped up to then. Watchdog repeats stamped t_(k-L) after the fresh answer do not
+//           act. In the simulation stack L = 1: what the chain makes from sample k acts from
+//           tick k+1 (DESIGN.md section 2; the simulator holds the gateway's answer to tick
+//           k-1 for step k). On a vessel whose jets act on receipt, L = 0.
 //   stinger see StingerColumn.
 #include <cstddef>
 #include <string>

@@ -1,0 +1,5 @@
+# Recordings and the log tools: the recorder killed mid-mission, the sim-gap export replayed
+# (one calm stack run shared by both), and usv-log's commands.
+usv_test(test_recording_stack SOURCES test_recording_stack.cpp
+         DEPS usv_stack_test_support usv_sim LABELS integration TIMEOUT 120)
+add_dependencies(test_recording_stack usv-stack usv-recorder usv-log usv-replay)
