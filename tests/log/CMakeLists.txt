@@ -3,3 +3,8 @@
 usv_test(test_recording_stack SOURCES test_recording_stack.cpp
          DEPS usv_stack_test_support usv_sim LABELS integration TIMEOUT 120)
 add_dependencies(test_recording_stack usv-stack usv-recorder usv-log usv-replay)
+
+# usv-log info/export/errors on a recording written by the test, and play onto DDS.
+usv_test(test_usv_log SOURCES test_usv_log.cpp DEPS usv_stack_test_support LABELS integration
+         TIMEOUT 60)
+add_dependencies(test_usv_log usv-log)
