@@ -48,6 +48,7 @@ class RawWriter {
 
   bool write(const std::vector<std::uint8_t>& bytes);
   int matched_readers() const;
+  eprosima::fastdds::dds::DataWriter* native() { return writer_; }
 
  private:
   Participant& participant_;

@@ -310,6 +310,10 @@ class TopicWriter {
       raw_ = std::make_unique<dds::RawWriter>(participant, topic.name, topic.type_name, profile);
     }
   }
+  /// Waits until the reliable readers acknowledged what was written (or `timeout`).
+  void wait_for_acknowledgments(const eprosima::fastrtps::Duration_t& timeout) {
+    (raw_ ? raw_->native() : health_->native())->wait_for_acknowledgments(timeout);
+  }
   bool write(const mcap::Message& m) {
     if (raw_) return raw_->write(std::vector<std::uint8_t>(m.data.begin(), m.data.end()));
     msg::Health h;
@@ -413,7 +417,8 @@ int play(const std::string& path, const PlayOptions& options) {
   for (const auto& [t, n] : per_topic) counts += " " + t + "=" + std::to_string(n);
   std::fprintf(stderr, ";%s\n", counts.c_str());
   // Reliable readers get the last samples before the writers go.
-  for (auto& [t, w] : writers) w.reset();
+  for (auto& [t, w] : writers) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  writers.clear();
   return kExitOk;
 }
 

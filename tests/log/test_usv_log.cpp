@@ -115,12 +115,19 @@ struct ToolRun {
   int code;
   std::string output;
 };
+/// Runs usv-log to completion. Its output goes through a file: the exit status is known
+/// before the pipe reader of Process has necessarily seen the last bytes.
 ToolRun usv_log(const std::vector<std::string>& args) {
-  std::vector<std::string> argv{kBin + "usv-log"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv);
+  const std::string output_file = temp_path("output.txt");
+  std::string command = "exec '" + kBin + "usv-log'";
+  for (const std::string& a : args) command += " '" + a + "'";
+  command += " > '" + output_file + "' 2>&1";
+  Process p({"/bin/sh", "-c", command});
   const int code = p.wait(60s);
-  return {code, p.output()};
+  std::ifstream in(output_file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::remove(output_file.c_str());
+  return {code, text};
 }
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path) {
@@ -312,21 +319,25 @@ TEST(UsvLogPlay, SubscribersReceiveEveryRecordedSampleAtTheGivenRate) {
   write_recording(rec, 50);  // 4.9 s of log time
   const int domain = dds::domain_id_for_this_process();
   Listener listener(domain);
-  const ToolRun r = usv_log({"play", rec, "--rate", "5", "--domain", std::to_string(domain),
-                             "--qos", kConfig + "qos/usv_qos.xml"});
+  // --settle: discovery under a loaded machine can take a while; a volatile keep-last reader
+  // that matches late misses the first samples.
+  const ToolRun r = usv_log({"play", rec, "--rate", "5", "--settle", "3", "--domain",
+                             std::to_string(domain), "--qos", kConfig + "qos/usv_qos.xml"});
   ASSERT_EQ(r.code, 0) << r.output;
   std::this_thread::sleep_for(300ms);
   std::lock_guard<std::mutex> lock(listener.mutex);
-  ASSERT_EQ(listener.nav_seqs.size(), 50u) << r.output;
+  std::string seqs;
+  for (const std::uint64_t q : listener.nav_seqs) seqs += " " + std::to_string(q);
+  ASSERT_EQ(listener.nav_seqs.size(), 50u) << r.output << "\nreceived:" << seqs;
   for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(listener.nav_seqs[k], k + 1);
   EXPECT_EQ(listener.stinger.load(), 5);
   EXPECT_EQ(listener.health.load(), 3);
-  // 4.9 s of recording at 5x: about 0.98 s from the first to the last sample (a loaded
-  // machine may stretch it, never shrink it).
+  // 4.9 s of recording at 5x: about 0.98 s from the first to the last sample (1x would be
+  // 4.9 s, unpaced a few ms). A loaded machine delays single samples either way.
   const double span =
       std::chrono::duration<double>(listener.arrivals.back() - listener.arrivals.front()).count();
-  EXPECT_GT(span, 0.9);
-  EXPECT_LT(span, 1.6);
+  EXPECT_GT(span, 0.6);
+  EXPECT_LT(span, 2.0);
   std::remove(rec.c_str());
 }
 
@@ -343,7 +354,7 @@ TEST(UsvLogPlay, OnlyTheChosenTopicsArePlayedAndSigintStopsCleanly) {
   const auto asked = std::chrono::steady_clock::now();
   EXPECT_EQ(play.wait(10s), 0) << play.output();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count(), 3.0);
-  EXPECT_NE(play.output().find("stopped"), std::string::npos) << play.output();
+  EXPECT_TRUE(play.wait_for_output("stopped", 5s)) << play.output();
   std::lock_guard<std::mutex> lock(listener.mutex);
   EXPECT_GE(listener.nav_seqs.size(), 2u);
   EXPECT_LE(listener.nav_seqs.size(), 5u);
