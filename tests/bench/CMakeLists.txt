@@ -22,3 +22,9 @@ usv_benchmark(bench_dds SOURCES bench_dds.cpp DEPS usv_dds)
 usv_benchmark(bench_planner SOURCES bench_planner.cpp DEPS usv_planner usv_model)
 # Sim-vs-measured workflow on a 900 s log (target <= 10 s).
 usv_benchmark(bench_simgap SOURCES bench_simgap.cpp DEPS usv_simgap)
+# Recorder: sustained messages per second (MCAP writer alone; DDS take -> MCAP write) and
+# bytes per hour of a full stack run (runs usv-stack once; USV_BENCH_RECORDING=FILE skips it).
+usv_benchmark(bench_recorder SOURCES bench_recorder.cpp DEPS usv_adapter usv_mcap usv_dds)
+target_include_directories(bench_recorder PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_recorder PRIVATE USV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bench_recorder usv-stack usv-recorder)
