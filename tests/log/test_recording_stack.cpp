@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -196,7 +197,7 @@ ReplayGap export_and_replay(const std::string& recording_path, const Recording& 
   return gap;
 }
 
-TEST(SimgapExport, CalmRecordingReplaysToTheSimulatorsTrajectoryWithinTenCentimetres) {
+TEST(SimgapExportReplay, CalmRecordingReplaysToTheSimulatorsTrajectoryWithinTenCentimetres) {
   const Mission& m = mission();
   ASSERT_EQ(m.stack_exit, 0) << tail(m.stack_output);
   const Recording recording = read_recording(m.clean);
@@ -224,6 +225,20 @@ TEST(SimgapExport, CalmRecordingReplaysToTheSimulatorsTrajectoryWithinTenCentime
   const ReplayGap early =
       export_and_replay(m.clean, recording, "calm-latency0", {"--chain-latency-ticks", "0"});
   EXPECT_GT(early.max_position_error_m, 0.1);
+}
+
+TEST(SimGapOnRecording, TheWorkflowReadsARecordingAndFindsNothingMissingInTheBareModel) {
+  const Mission& m = mission();
+  ASSERT_EQ(m.stack_exit, 0) << tail(m.stack_output);
+  // The calm scenario's simulator is the bare model: nothing is missing from it.
+  const std::string out =
+      temp_file("simgap-dir.csv").substr(0, temp_file("simgap-dir.csv").size() - 4);
+  Process gap({kBin + "usv-sim-gap", "--model", kConfig + "vessel/odin_stinger.yaml", "--log",
+               m.clean, "--out", out, "--json", out + "/verdict.json", "--quiet", "--no-report"});
+  ASSERT_EQ(gap.wait(90s), 0) << gap.output();
+  std::ifstream in(out + "/verdict.json");
+  const std::string verdict((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(verdict.find("\"verdict\": \"no_missing_effect\""), std::string::npos) << verdict;
 }
 
 }  // namespace
