@@ -43,10 +43,19 @@ Participant::Participant(const ParticipantOptions& options)
                    options.participant_profile + "'");
   }
   qos.name(name_);
+  if (!options.security.dir.empty()) {
+    const std::string identity =
+        options.security.identity.empty() ? name_ : options.security.identity;
+    add_security_properties(options.security.dir, identity, qos.properties());
+    secured_ = true;
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain_id_) +
-                   " with profile '" + options.participant_profile + "' of '" + qos_file_ + "'");
+                   " with profile '" + options.participant_profile + "' of '" + qos_file_ + "'" +
+                   (secured_ ? " with the DDS Security material of '" + options.security.dir +
+                                   "' (Fast DDS logs why above)"
+                             : std::string()));
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);

@@ -25,6 +25,7 @@
 
 #include "dds/error.hpp"
 #include "dds/guarded_type.hpp"
+#include "dds/security.hpp"
 #include "usv_idl/types.hpp"
 
 namespace usv::dds {
@@ -39,6 +40,9 @@ struct ParticipantOptions {
   std::string participant_profile = "usv_participant";
   /// Participant name seen in discovery (the service name).
   std::string name = "usv";
+  /// DDS Security (dds/security.hpp): off when `security.dir` is empty; the identity
+  /// defaults to `name`.
+  SecurityOptions security{};
 };
 
 /// The QoS file to use when none is given: $USV_QOS_FILE if set, else the source tree's
@@ -78,6 +82,8 @@ class Participant {
   const std::string& qos_file() const { return qos_file_; }
   int domain_id() const { return domain_id_; }
   const std::string& name() const { return name_; }
+  /// True when the participant runs with DDS Security.
+  bool secured() const { return secured_; }
 
   /// Wakes wait_for_data(); called by every Subscriber on data arrival.
   void notify_data();
@@ -89,6 +95,7 @@ class Participant {
   std::string qos_file_;
   int domain_id_ = 0;
   std::string name_;
+  bool secured_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

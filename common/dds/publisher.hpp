@@ -35,7 +35,10 @@ class Publisher {
         topic, profile, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {
       throw DdsError("cannot create a writer on topic '" + topic_name_ + "' with profile '" +
-                     profile + "' of '" + participant_.qos_file() + "'");
+                     profile + "' of '" + participant_.qos_file() + "'" +
+                     (participant_.secured()
+                          ? " (or its DDS Security permissions do not let it write this topic)"
+                          : ""));
     }
   }
 
@@ -49,7 +52,11 @@ class Publisher {
   /// Sets sample.seq to the next sequence number and writes it. False (and counted) if
   /// the write failed, e.g. a sequence longer than its IDL bound.
   bool publish(T& sample) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    // write_mutex_ (not mutex_) is held across write(): Fast DDS calls the listener below
+    // with the writer's own lock held (e.g. an offered-deadline miss on its event thread),
+    // and the listener takes mutex_; holding mutex_ here while write() waits for that lock
+    // deadlocked the simulator in a soak run.
+    std::lock_guard<std::mutex> write_lock(write_mutex_);
     sample.seq(next_seq_);
     bool written = false;
     try {
@@ -57,8 +64,9 @@ class Publisher {
     } catch (...) {
       written = false;
     }
+    if (written) ++next_seq_;
+    std::lock_guard<std::mutex> lock(mutex_);
     if (written) {
-      ++next_seq_;
       ++counters_.published;
     } else {
       ++counters_.write_failures;
@@ -128,7 +136,8 @@ class Publisher {
   std::string topic_name_;
   Listener listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  mutable std::mutex mutex_;
+  std::mutex write_mutex_;    // one write at a time; next_seq_. Never taken by the listener.
+  mutable std::mutex mutex_;  // counters_ only; never held while calling into Fast DDS
   WriterCounters counters_;
   std::uint64_t next_seq_ = 1;
 };

@@ -81,7 +81,10 @@ class Subscriber {
         topic, profile, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {
       throw DdsError("cannot create a reader on topic '" + topic_name_ + "' with profile '" +
-                     profile + "' of '" + participant_.qos_file() + "'");
+                     profile + "' of '" + participant_.qos_file() + "'" +
+                     (participant_.secured()
+                          ? " (or its DDS Security permissions do not let it read this topic)"
+                          : ""));
     }
   }
 

@@ -12,6 +12,7 @@
 
 #include "dds/domain.hpp"
 #include "dds/error.hpp"
+#include "dds/security.hpp"
 
 namespace usv::adapter {
 
@@ -23,6 +24,7 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
   o.domain = dds::domain_id_from_env(0);
   o.qos = dds::default_qos_file();
   o.stack_config = default_stack_config_file();
+  o.security = dds::default_security_dir();
   args.option("--scenario", o.scenario, "scenario file (config/scenarios/<name>.yaml)", "FILE",
               /*required=*/true);
   args.option("--preset", o.preset, "gain preset name overriding the scenario's", "NAME");
@@ -40,6 +42,10 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
               "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal", "N");
   args.option("--startup-timeout", o.startup_timeout_s,
               "report an input that sends nothing for this long after startup [s]", "SECONDS");
+  args.option("--security", o.security,
+              "DDS Security folder (make-test-pki.sh layout): authenticate as this service, "
+              "apply its permissions, encrypt (default $USV_SECURITY_DIR; empty: off)",
+              "DIR");
 }
 
 int run_service(const std::string& name, const std::function<int()>& body) {
@@ -77,7 +83,8 @@ Service::Service(const std::string& name, const ServiceOptions& options)
     }
   }
   participant_ = std::make_unique<dds::Participant>(
-      dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_});
+      dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_,
+                              dds::SecurityOptions{options_.security, name_}});
   participant_->require_reader_profile("control_reader_sync");
   if (options_.clock == "sim") {
     clock_ = std::make_unique<dds::SimulatedClock>(*participant_);

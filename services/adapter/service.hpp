@@ -36,11 +36,12 @@ struct ServiceOptions {
   std::string clock = "sim";  // "sim": sim/clock; "wall": the system clock (vessel)
   bool sync = false;          // synchronous simulation: reliable control readers, waits
   double startup_timeout_s = 10.0;
-  int rt_priority = 0;  // > 0: run under SCHED_FIFO at this priority (as on the vessel)
+  int rt_priority = 0;   // > 0: run under SCHED_FIFO at this priority (as on the vessel)
+  std::string security;  // DDS Security folder (dds/security.hpp); empty: security off
 };
 
 /// Adds --scenario, --preset, --config, --domain, --qos, --clock, --sync, --startup-timeout,
-/// --rt-priority.
+/// --rt-priority, --security.
 void add_options(cli::ArgParser& args, ServiceOptions& options);
 
 /// Runs `body`, turning startup errors (bad configuration, DDS entities that cannot be

@@ -25,6 +25,7 @@
 #include "dds/clock.hpp"
 #include "dds/domain.hpp"
 #include "dds/participant.hpp"
+#include "dds/security.hpp"
 #include "dds/stop_signal.hpp"
 #include "dds/subscriber.hpp"
 #include "mission/phase.hpp"
@@ -88,7 +89,8 @@ void stop_child(Child& c, std::chrono::milliseconds grace) {
 
 int stack_main(int argc, char** argv) {
   std::string scenario, record, preset, stack_config = adapter::default_stack_config_file(),
-                                        qos = dds::default_qos_file();
+                                        qos = dds::default_qos_file(),
+                                        security = dds::default_security_dir();
   double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0;
   int seed = 1, domain = dds::domain_id_from_env(0), rt_priority = 0;
   bool sync = false, restart = false;
@@ -107,6 +109,11 @@ int stack_main(int argc, char** argv) {
   args.option("--config", stack_config, "service parameters (config/services/stack.yaml)", "FILE");
   args.option("--domain", domain, "DDS domain id (default $USV_DDS_DOMAIN or 0)", "ID");
   args.option("--qos", qos, "Fast DDS XML QoS profiles", "FILE");
+  args.option("--security", security,
+              "DDS Security folder (deploy/security/make-test-pki.sh layout): every service "
+              "authenticates as itself, the launcher as usv_stack (default $USV_SECURITY_DIR; "
+              "empty: off)",
+              "DIR");
   args.option("--rt-priority", rt_priority,
               "run the services under SCHED_FIFO at this priority (as on the vessel); 0: normal",
               "N");
@@ -147,6 +154,7 @@ int stack_main(int argc, char** argv) {
   if (!preset.empty()) common.insert(common.end(), {"--preset", preset});
   if (!stack_config.empty()) common.insert(common.end(), {"--config", stack_config});
   if (sync) common.push_back("--sync");
+  if (!security.empty()) common.insert(common.end(), {"--security", security});
   if (rt_priority > 0) common.insert(common.end(), {"--rt-priority", std::to_string(rt_priority)});
   auto command = [&](const std::string& exe, std::vector<std::string> extra) {
     std::vector<std::string> a{(bin / exe).string()};
@@ -170,7 +178,8 @@ int stack_main(int argc, char** argv) {
   auto& stop = dds::StopSignal::install();
   int exit_code = 0;
   try {
-    dds::Participant participant({domain, qos, "usv_participant", "usv_stack"});
+    dds::Participant participant(
+        {domain, qos, "usv_participant", "usv_stack", dds::SecurityOptions{security, ""}});
     dds::SimulatedClock clock(participant);
     dds::Subscriber<msg::MissionState> mission(participant, dds::topics::kMissionState);
     std::map<std::string, msg::Health> health;
@@ -179,7 +188,9 @@ int stack_main(int argc, char** argv) {
     const auto wall_start = std::chrono::steady_clock::now();
     say("scenario " + scenario_name + ", seed " + std::to_string(seed) + ", " +
         (sync ? std::string("synchronous") : "time warp " + std::to_string(time_warp)) +
-        ", domain " + std::to_string(domain) + ", recording " + record);
+        ", domain " + std::to_string(domain) +
+        (security.empty() ? std::string() : ", DDS Security from " + security) + ", recording " +
+        record);
     for (Child& c : children) {
       c.pid = spawn(c.argv);
       c.running = c.pid > 0;
