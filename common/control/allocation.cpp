@@ -9,6 +9,13 @@ namespace {
 
 constexpr int kMaxIterations = 40;
 
+// The least-squares step of eq. 2.5 is solved on 3 x 3 systems whose switched-off rows and
+// columns are zero, with fixed sizes: the storage stays on the stack (no allocation per tick)
+// and the results are those of the dynamic-size MatrixXd solve, bit for bit.
+using SmallMatrix = Eigen::Matrix3d;
+using SmallVector = Eigen::Vector3d;
+using SmallDecomposition = Eigen::CompleteOrthogonalDecomposition<SmallMatrix>;
+
 double residual_norm(const model::HydroModel& model, const Vector3& demand, const Vector3& ref,
                      const std::array<bool, 3>& rows) {
   const Vector3 r = ref - model.thrust(demand);
@@ -41,10 +48,11 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
     // Active set: demands on a bound whose unconstrained step would push them further out.
     std::array<bool, 3> free = usable;
     Vector3 step = Vector3::Zero();
+    SmallDecomposition decomposition;
     for (int pass = 0; pass < 3; ++pass) {
-      Eigen::MatrixXd j(3, 3);
+      SmallMatrix j;
       j.setZero();
-      Eigen::VectorXd r(3);
+      SmallVector r;
       r.setZero();
       for (int row = 0; row < 3; ++row) {
         if (!rows[row]) continue;
@@ -53,7 +61,7 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
           if (free[col]) j(row, col) = jacobian(row, col);
         }
       }
-      const Eigen::VectorXd solved = j.completeOrthogonalDecomposition().solve(r);
+      const SmallVector solved = decomposition.compute(j).solve(r);
       step = Vector3(solved[0], solved[1], solved[2]);
       bool changed = false;
       for (int col = 0; col < 3; ++col) {

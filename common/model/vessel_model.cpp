@@ -161,8 +161,20 @@ Matrix3 HydroModel::damping_matrix(const Vector3& nu) const {
 }
 
 Vector3 HydroModel::acceleration(const Vector3& nu_relative, const Vector3& force) const {
-  return mass_inverse_ * (force - coriolis_matrix(nu_relative) * nu_relative -
-                          damping_matrix(nu_relative) * nu_relative);
+  // Eq. 2.1 with C(nu) nu and D(nu) nu written out: each row of C and D has at most two
+  // non-zero entries, so this is the matrix products' arithmetic without building them (the
+  // simulator calls it four times per RK4 step).
+  const HydroParams& p = params_;
+  const double m = p.m;
+  const double m23 = m * p.x_g;
+  const double u = nu_relative.x();
+  const double v = nu_relative.y();
+  const double r = nu_relative.z();
+  const Vector3 coriolis((-m * v - m23 * r) * r, (m * u) * r, (m * v + m23 * r) * u + (-m * u) * v);
+  const Vector3 damping(-(p.X_u + p.X_uu * std::abs(u)) * u, -(p.Y_v + p.Y_vv * std::abs(v)) * v,
+                        -(p.N_r + p.N_rr * std::abs(r)) * r);
+  const Vector3 net = force - coriolis - damping;
+  return mass_inverse_ * net;
 }
 
 Matrix3 rotation(double psi_rad) {
@@ -173,7 +185,12 @@ Matrix3 rotation(double psi_rad) {
   return rot;
 }
 
-Vector3 eta_dot(const Vector3& eta, const Vector3& nu) { return rotation(eta.z()) * nu; }
+Vector3 eta_dot(const Vector3& eta, const Vector3& nu) {
+  // R(psi) nu of eq. 2.1 written out (the product of rotation() without building it).
+  const double c = std::cos(eta.z());
+  const double s = std::sin(eta.z());
+  return Vector3(c * nu.x() + (-s) * nu.y(), s * nu.x() + c * nu.y(), nu.z());
+}
 
 namespace {
 HydroParams blend(const HydroParams& a, const HydroParams& b, double w) {

@@ -121,6 +121,12 @@ WaveForce::WaveForce(const WaveParams& params, double step_s, std::uint64_t seed
   // Bilinear transform s = c (z - 1) / (z + 1), c = 2 / T, of h(s) = K s / (s^2 + 2 l w s + w^2):
   //   H(z) = K c (1 - z^-2) / (a0 + a1' z^-1 + a2' z^-2),
   //   a0 = c^2 + 2 l w c + w^2, a1' = 2 (w^2 - c^2), a2' = c^2 - 2 l w c + w^2.
+  // Continuous white noise of intensity q sampled at T: discrete variance q / T.
+  const double unit_scale = 1.0 / std::sqrt(step_s);
+  white_scale_ = std::sqrt(params.white_noise_intensity) * unit_scale;
+  for (int i = 0; i < 3; ++i) {
+    drift_scale_[i] = std::sqrt(params.drift_intensity[static_cast<std::size_t>(i)]) * unit_scale;
+  }
   const double c = 2.0 / step_s;
   for (int i = 0; i < 3; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
@@ -145,20 +151,17 @@ void WaveForce::reset() {
 }
 
 Vector3 WaveForce::step() {
-  // Continuous white noise of intensity q sampled at T: discrete variance q / T.
-  const double unit_scale = 1.0 / std::sqrt(step_s_);
-  const double white_scale = std::sqrt(params_.white_noise_intensity) * unit_scale;
   for (int i = 0; i < 3; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     Biquad& f = filter_[i];
-    const double w1 = white_scale * random_.normal();
+    const double w1 = white_scale_ * random_.normal();
     const double y = f.b0 * (w1 - f.x2) - f.a1 * f.y1 - f.a2 * f.y2;
     f.x2 = f.x1;
     f.x1 = w1;
     f.y2 = f.y1;
     f.y1 = y;
     // Drift d = w_2 / s, Tustin: d_k = d_{k-1} + T/2 (w_k + w_{k-1}); w_2 of intensity q.
-    const double w2 = std::sqrt(params_.drift_intensity[k]) * unit_scale * random_.normal();
+    const double w2 = drift_scale_[i] * random_.normal();
     drift_[i] += 0.5 * step_s_ * (w2 + drift_input_[i]);
     drift_input_[i] = w2;
     drift_[i] = std::clamp(drift_[i], -params_.drift_limit[k], params_.drift_limit[k]);

@@ -169,6 +169,8 @@ class WaveForce {
   std::uint64_t seed_ = 0;
   core::RandomStream random_;
   Biquad filter_[3];
+  double white_scale_ = 0.0;                 // sqrt(q / T): w_1 sample scale
+  double drift_scale_[3] = {0.0, 0.0, 0.0};  // sqrt(q_2 / T) per DOF: w_2 sample scale
   double drift_[3] = {0.0, 0.0, 0.0};
   double drift_input_[3] = {0.0, 0.0, 0.0};  // previous w_2 sample (Tustin integrator)
   Vector3 force_ned_ = Vector3::Zero();

@@ -22,3 +22,29 @@ usv_benchmark(bench_dds SOURCES bench_dds.cpp DEPS usv_dds)
 usv_benchmark(bench_planner SOURCES bench_planner.cpp DEPS usv_planner usv_model)
 # Sim-vs-measured workflow on a 900 s log (target <= 10 s).
 usv_benchmark(bench_simgap SOURCES bench_simgap.cpp DEPS usv_simgap)
+# Lockstep missions per second of the normal scenario on one and two threads.
+usv_benchmark(bench_lockstep SOURCES bench_lockstep.cpp DEPS usv_lockstep)
+
+# Sensor-to-actuator latency through the real processes over DDS (a whole-process run, not a
+# Google Benchmark): run by bench-table, and for an hour at 10 Hz under load by
+# bench-latency-long.
+add_executable(bench_chain_latency bench_chain_latency.cpp)
+target_link_libraries(bench_chain_latency PRIVATE usv_adapter usv_sim usv_geodesy usv_cli
+                                                  usv_warnings)
+target_compile_definitions(bench_chain_latency PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set(USV_BENCH_SERVICES usv-nav-ingest usv-auv-tracker usv-planner usv-guidance usv-controller
+                       usv-jet-gateway usv-simulator usv-recorder usv-stack usv-campaign)
+
+# One table of every figure (tests/bench/run_table.py): `cmake --build build --target
+# bench-table`. It builds what it runs; it uses stress-ng for the loaded figures.
+add_custom_target(bench-table
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_table.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+  DEPENDS bench_simulator bench_lockstep bench_chain_latency bench_planner bench_simgap
+          ${USV_BENCH_SERVICES}
+  USES_TERMINAL VERBATIM)
+# The long one: one hour at the real 10 Hz with a CPU hog on every core, zero misses wanted.
+add_custom_target(bench-latency-long
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_table.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          --long-latency
+  DEPENDS bench_chain_latency ${USV_BENCH_SERVICES}
+  USES_TERMINAL VERBATIM)

@@ -1,0 +1,332 @@
+// Sensor-to-actuator latency of the process chain over DDS (DESIGN.md section 2): from the
+// moment a navigation sample (sim/nav_raw) is published to the moment the thrust demand made
+// from it (jet/thrust_demand) arrives at the jets' reader, through the real processes
+//   nav_ingest -> (auv_tracker) -> guidance -> controller -> jet_gateway
+// with the planner running beside them. This program plays the vessel: it runs the simulator
+// (sim::Simulator, seeded as the stack's) in-process, is the stack's clock (sim/clock), and
+// publishes sim/nav_raw, sim/auv_fix and stinger/state each tick; the jets' answer is applied
+// one tick later, as usv-simulator does.
+//
+// Pacing: --rate nav samples per wall second, each 0.1 s of simulated time later than the last
+// (a time warp of rate / 10), so that 36,000 loops take minutes instead of an hour; --rate 10
+// is the vessel's real 10 Hz.
+//
+// How a demand is traced back to its sample: jet/thrust_demand.source_seq is the seq of the
+// control/thrust_demand it forwards, whose stamp_ns is the stamp of the nav/state (= the
+// sim/nav_raw) it was computed from (controller: stamped with the reference's time; guidance:
+// the reference's stamp is its nav/state's). So the probe also reads control/thrust_demand
+// and needs no extra field in the messages. Latency = arrival of the first jet/thrust_demand
+// of stamp t_k - publication of sim/nav_raw t_k, both on this process's steady clock.
+#include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "adapter/convert.hpp"
+#include "adapter/stack_config.hpp"
+#include "cli/args.hpp"
+#include "dds/participant.hpp"
+#include "dds/publisher.hpp"
+#include "dds/stop_signal.hpp"
+#include "dds/subscriber.hpp"
+#include "geodesy/geodesy.hpp"
+#include "lockstep/initial.hpp"
+#include "sim/simulator.hpp"
+
+namespace usv {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ProbeOptions {
+  std::string scenario = std::string(USV_SOURCE_DIR) + "/config/scenarios/normal.yaml";
+  std::string qos;
+  std::string bin;  // folder of the service executables; default: this program's folder
+  double rate_hz = 200.0;
+  int loops = 36000;
+  int warmup = 200;
+  int seed = 1;
+  int domain = 0;
+  int rt_priority = 0;
+};
+
+pid_t spawn(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlive the probe
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+double percentile(std::vector<double> sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(position));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (position - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+int run(const ProbeOptions& o) {
+  const adapter::StackConfig config = adapter::load_stack_config(o.scenario, "", "");
+  const lockstep::ScenarioParams& sp = config.setup.scenario.params;
+  const auto seed = static_cast<std::uint64_t>(o.seed);
+  const lockstep::InitialConditions initial = lockstep::draw_initial_conditions(sp, seed);
+  sim::Simulator simulator(config.setup.vessel, initial.sim_params, seed);
+  simulator.reset(initial.usv_eta, model::Vector3::Zero(), initial.auv_nose);
+  const geodesy::LocalNed frame(config.stack.origin);
+  const std::string qos = o.qos.empty() ? dds::default_qos_file() : o.qos;
+
+  // The chain, as usv-stack starts it (without the recorder and the simulator: we are it).
+  const std::filesystem::path bin = o.bin.empty()
+                                        ? std::filesystem::canonical("/proc/self/exe").parent_path()
+                                        : std::filesystem::path(o.bin);
+  const std::vector<std::string> services{"usv-nav-ingest", "usv-auv-tracker", "usv-planner",
+                                          "usv-guidance",   "usv-controller",  "usv-jet-gateway"};
+  std::vector<pid_t> children;
+  for (const std::string& exe : services) {
+    std::vector<std::string> argv{(bin / exe).string(),
+                                  "--scenario",
+                                  o.scenario,
+                                  "--domain",
+                                  std::to_string(o.domain),
+                                  "--qos",
+                                  qos,
+                                  "--clock",
+                                  "sim"};
+    if (o.rt_priority > 0)
+      argv.insert(argv.end(), {"--rt-priority", std::to_string(o.rt_priority)});
+    children.push_back(spawn(argv));
+  }
+  auto stop_children = [&] {
+    for (pid_t pid : children) kill(pid, SIGTERM);
+    for (pid_t pid : children) waitpid(pid, nullptr, 0);
+  };
+
+  if (o.rt_priority > 0) {
+    // The probe plays the vessel's nav system and jets: with the chain under SCHED_FIFO, so is
+    // it (before its participant exists, so that the DDS threads inherit the policy).
+    sched_param param{};
+    param.sched_priority = std::min(o.rt_priority, 99);
+    if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+      std::cerr << "bench_chain_latency: warning: cannot use SCHED_FIFO: normal priority\n";
+    }
+  }
+  auto& stop = dds::StopSignal::install();
+  std::mutex mutex;
+  std::unordered_map<std::uint64_t, core::TimeNs> control_stamp;  // control seq -> nav stamp
+  std::vector<std::pair<std::uint64_t, Clock::time_point>> jet_arrivals;  // control seq, when
+  std::map<std::string, msg::Health> health;
+  int exit_code = 0;
+  {
+    dds::Participant participant({o.domain, qos, "usv_participant", "latency_probe"});
+    dds::Publisher<msg::NavRaw> nav_writer(participant, dds::topics::kNavRaw);
+    dds::Publisher<msg::AuvFix> fix_writer(participant, dds::topics::kAuvFix);
+    dds::Publisher<msg::StingerState> stinger_writer(participant, dds::topics::kStingerState);
+    dds::Publisher<msg::SimClock> clock_writer(participant, dds::topics::kSimClock);
+    dds::Subscriber<msg::ThrustDemand>::Options control_options;
+    control_options.on_sample = [&](const msg::ThrustDemand& d) {
+      std::lock_guard<std::mutex> lock(mutex);
+      control_stamp[d.seq()] = d.stamp_ns();
+    };
+    dds::Subscriber<msg::ThrustDemand> control(participant, dds::topics::kControlThrustDemand,
+                                               control_options);
+    model::Vector3 demand = model::Vector3::Zero();
+    dds::Subscriber<msg::ThrustDemand>::Options jet_options;
+    jet_options.on_sample = [&](const msg::ThrustDemand& d) {
+      const auto now = Clock::now();
+      std::lock_guard<std::mutex> lock(mutex);
+      if (d.source_seq() != 0) jet_arrivals.emplace_back(d.source_seq(), now);
+      demand = adapter::from_msg(d);
+    };
+    dds::Subscriber<msg::ThrustDemand> jets(participant, dds::topics::kJetThrustDemand,
+                                            jet_options);
+    dds::Subscriber<msg::StingerCommand> stinger_commands(participant,
+                                                          dds::topics::kStingerCommand);
+    dds::Subscriber<msg::Health> health_reader(participant, dds::topics::kHealth);
+
+    // Every service up, then discovery settles.
+    std::set<std::string> seen;
+    const auto give_up = Clock::now() + std::chrono::seconds(60);
+    while (!stop.requested() && seen.size() < services.size() && Clock::now() < give_up) {
+      participant.wait_for_data(std::chrono::milliseconds(50), &stop);
+      for (const msg::Health& h : health_reader.take_all()) seen.insert(h.service().to_string());
+    }
+    if (seen.size() < services.size()) {
+      std::cerr << "bench_chain_latency: only " << seen.size() << " of " << services.size()
+                << " services came up\n";
+      stop_children();
+      return 3;
+    }
+    nav_writer.wait_for_readers(2, std::chrono::seconds(30), &stop);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+
+    // Unmeasured loops after the measured ones, so that the health reports (1 Hz of the stack
+    // clock) cover every measured loop before the probe stops publishing (after which every
+    // reader would rightly miss its deadline).
+    const int cooldown = static_cast<int>(std::ceil(2.0 * o.rate_hz)) + 20;
+    const int measured_end = o.warmup + o.loops;
+    const int total = measured_end + cooldown;
+    std::vector<Clock::time_point> sent(static_cast<std::size_t>(total));
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));
+    auto next = Clock::now();
+    model::Vector3 held_demand = model::Vector3::Zero();
+    double last_fraction = -1.0;
+    for (int k = 0; k < total && !stop.requested(); ++k) {
+      const core::TimeNs now = simulator.now();
+      if (simulator.stinger_fraction() != last_fraction || k % 10 == 0) {
+        msg::StingerState s;
+        s.stamp_ns(now);
+        s.position(adapter::to_msg(simulator.stinger_state()));
+        s.submerged_fraction(simulator.stinger_fraction());
+        stinger_writer.publish(s);
+        last_fraction = simulator.stinger_fraction();
+      }
+      if (const auto fix = simulator.auv_fix()) {
+        const geodesy::GeodeticPosition g = frame.to_geodetic(fix->nose.x_m, fix->nose.y_m);
+        msg::AuvFix f;
+        f.stamp_ns(fix->stamp_ns);
+        f.latitude_deg(g.latitude_deg);
+        f.longitude_deg(g.longitude_deg);
+        f.heading_rad(fix->nose.psi_rad);
+        f.heading_valid(true);
+        f.position_std_m(0.0);
+        fix_writer.publish(f);
+      }
+      msg::SimClock c;
+      c.stamp_ns(now);
+      c.time_warp(o.rate_hz * initial.sim_params.io_period_s);
+      c.paused(false);
+      clock_writer.publish(c);
+      const sim::NavMeasurement nav = simulator.navigation();
+      const geodesy::GeodeticPosition g = frame.to_geodetic(nav.eta.x(), nav.eta.y());
+      msg::NavRaw n;
+      n.stamp_ns(nav.stamp_ns);
+      n.latitude_deg(g.latitude_deg);
+      n.longitude_deg(g.longitude_deg);
+      n.heading_rad(nav.eta.z());
+      n.u_mps(nav.nu.x());
+      n.v_mps(nav.nu.y());
+      n.r_radps(nav.nu.z());
+      n.fix(msg::FIX_RTK);
+      n.position_std_m(0.02);
+      sent[static_cast<std::size_t>(k)] = Clock::now();
+      nav_writer.publish(n);
+
+      next += period;
+      std::this_thread::sleep_until(next);
+      sim::StingerCommand command = sim::StingerCommand::kNone;
+      for (const msg::StingerCommand& s : stinger_commands.take_all()) {
+        command = adapter::to_sim(s.request());
+      }
+      for (const msg::Health& h : health_reader.take_all()) health[h.service().to_string()] = h;
+      // One tick of chain latency, as usv-simulator: the answer to k-1 acts over tick k.
+      simulator.step(held_demand, command);
+      std::lock_guard<std::mutex> lock(mutex);
+      held_demand = demand;
+    }
+
+    // Trace every jet demand back to its nav sample: the first arrival per stamp counts.
+    const core::TimeNs io_ns = core::from_seconds(initial.sim_params.io_period_s);
+    std::vector<double> latency_ms;
+    std::vector<bool> answered(static_cast<std::size_t>(total), false);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      for (const auto& [control_seq, arrival] : jet_arrivals) {
+        const auto it = control_stamp.find(control_seq);
+        if (it == control_stamp.end()) continue;
+        const core::TimeNs stamp = it->second;
+        const auto k = static_cast<std::size_t>((stamp + io_ns / 2) / io_ns);
+        if (k >= static_cast<std::size_t>(measured_end) || answered[k]) continue;
+        answered[k] = true;
+        if (static_cast<int>(k) < o.warmup) continue;
+        latency_ms.push_back(std::chrono::duration<double, std::milli>(arrival - sent[k]).count());
+      }
+    }
+    std::sort(latency_ms.begin(), latency_ms.end());
+    int unanswered = 0;
+    for (int k = o.warmup; k < measured_end; ++k)
+      unanswered += answered[static_cast<std::size_t>(k)] ? 0 : 1;
+    std::uint64_t misses = 0, trips = 0;
+    std::string per_service;
+    for (const auto& [name, h] : health) {
+      misses += h.deadline_misses();
+      per_service += " " + name + "=" + std::to_string(h.deadline_misses());
+      if (name == "jet_gateway") {
+        for (const auto& counter : h.counters()) {
+          if (counter.name() == "trips") trips = counter.value();
+        }
+      }
+    }
+    const double over_period = static_cast<double>(
+        std::count_if(latency_ms.begin(), latency_ms.end(), [](double ms) { return ms > 100.0; }));
+    std::printf("chain latency over DDS, %d loops at %.0f Hz (time warp %.0f), seed %d\n", o.loops,
+                o.rate_hz, o.rate_hz * initial.sim_params.io_period_s, o.seed);
+    std::printf(
+        "loops_measured=%zu unanswered=%d p50_ms=%.3f p99_ms=%.3f p999_ms=%.3f "
+        "max_ms=%.3f over_100ms=%.0f deadline_misses=%llu gateway_trips=%llu\n",
+        latency_ms.size(), unanswered, percentile(latency_ms, 0.50), percentile(latency_ms, 0.99),
+        percentile(latency_ms, 0.999), latency_ms.empty() ? 0.0 : latency_ms.back(), over_period,
+        static_cast<unsigned long long>(misses), static_cast<unsigned long long>(trips));
+    std::printf("deadline misses by service:%s\n", per_service.c_str());
+    if (latency_ms.empty()) exit_code = 1;
+  }
+  stop_children();
+  return exit_code;
+}
+
+}  // namespace
+}  // namespace usv
+
+int main(int argc, char** argv) {
+  usv::ProbeOptions o;
+  o.domain = 90 + static_cast<int>(getpid() % 60);
+  usv::cli::ArgParser args(
+      "bench_chain_latency",
+      "Starts nav_ingest, auv_tracker, planner, guidance, controller and jet_gateway, plays "
+      "the vessel (simulator and clock) at --rate samples per second, and prints the "
+      "latency from each sim/nav_raw publication to its jet/thrust_demand's arrival: "
+      "p50/p99/p99.9/max, unanswered samples and the services' deadline misses.");
+  args.option("--scenario", o.scenario, "scenario file", "FILE");
+  args.option("--rate", o.rate_hz, "nav samples per wall second (10 = real time)", "HZ");
+  args.option("--loops", o.loops, "measured loops", "N");
+  args.option("--warmup", o.warmup, "loops before measuring", "N");
+  args.option("--seed", o.seed, "simulator seed", "S");
+  args.option("--domain", o.domain, "DDS domain id (default: one from the process id)", "ID");
+  args.option("--qos", o.qos, "Fast DDS XML QoS profiles", "FILE");
+  args.option("--bin", o.bin, "folder of the usv-* executables (default: this program's)", "DIR");
+  args.option("--rt-priority", o.rt_priority,
+              "run the services under SCHED_FIFO at this priority; 0: normal", "N");
+  args.parse_or_exit(argc, argv);
+  if (!(o.rate_hz > 0.0) || o.rate_hz > 2000.0 || o.loops < 1 || o.warmup < 0) {
+    std::cerr << "bench_chain_latency: --rate in (0, 2000], --loops >= 1, --warmup >= 0\n";
+    return 2;
+  }
+  try {
+    return usv::run(o);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_chain_latency: " << e.what() << "\n";
+    return 1;
+  }
+}

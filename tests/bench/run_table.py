@@ -1,0 +1,249 @@
+#!/usr/bin/env python3
+"""Runs every performance figure of the stack and prints one table.
+
+    cmake --build build --target bench-table          (or: run_table.py BUILD SOURCE)
+    cmake --build build --target bench-latency-long   (one hour at 10 Hz under load)
+
+Figures: simulator physics steps per second (bench_simulator); lockstep missions per second
+of the normal scenario with --jobs 1 and 2 (bench_lockstep); sensor-to-actuator latency through
+the real processes over DDS, idle and with a CPU hog on every core (bench_chain_latency,
+stress-ng); the largest time-warp factor of the full DDS stack (usv-stack) with zero deadline
+misses and gateway trips, with its outcomes checked against the lockstep runs of the same
+seeds (usv-campaign); planner p99 (bench_planner); recorder messages per second (bench_recorder,
+when the build has it); sim-gap seconds for a 900 s log (bench_simgap).
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def load():
+    one, five, _ = os.getloadavg()
+    return f"load {one:.1f}/{five:.1f} (1/5 min) on {os.cpu_count()} cores"
+
+
+def say(text):
+    print(f"[bench-table] {text}", flush=True)
+
+
+def benchmark_json(binary, *arguments):
+    """Runs a Google Benchmark executable and returns its benchmarks by name."""
+    out = subprocess.run([binary, "--benchmark_format=json", *arguments], check=True,
+                         capture_output=True, text=True).stdout
+    return {b["name"]: b for b in json.loads(out)["benchmarks"]}
+
+
+class CpuHog:
+    """stress-ng with one CPU worker per core, for as long as the block runs."""
+
+    def __enter__(self):
+        if shutil.which("stress-ng") is None:
+            raise RuntimeError("stress-ng is not installed (deploy/packages.txt lists it)")
+        self.process = subprocess.Popen(
+            ["stress-ng", "--cpu", str(os.cpu_count()), "--cpu-method", "matrixprod",
+             "--timeout", "0"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(2.0)
+        return self
+
+    def __exit__(self, *exc):
+        self.process.send_signal(signal.SIGTERM)
+        self.process.wait(timeout=30)
+
+
+def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
+    command = [os.path.join(bin_dir, "bench_chain_latency"), "--scenario",
+               os.path.join(source, "config/scenarios/normal.yaml"), "--loops", str(loops),
+               "--rate", str(rate)]
+    if rt_priority:
+        command += ["--rt-priority", str(rt_priority)]
+    out = subprocess.run(command, capture_output=True, text=True).stdout
+    match = re.search(r"loops_measured=(\S+) unanswered=(\S+) p50_ms=(\S+) p99_ms=(\S+) "
+                      r"p999_ms=(\S+) max_ms=(\S+) over_100ms=(\S+) deadline_misses=(\S+) "
+                      r"gateway_trips=(\S+)", out)
+    if not match:
+        raise RuntimeError("bench_chain_latency printed no figures:\n" + out)
+    keys = ["loops", "unanswered", "p50", "p99", "p999", "max", "over_100ms", "misses", "trips"]
+    return dict(zip(keys, (float(v) for v in match.groups())))
+
+
+def stack_run(bin_dir, source, warp, seed, folder):
+    """One mission of the full DDS stack at a time warp: outcome, attempts, time, misses."""
+    command = [os.path.join(bin_dir, "usv-stack"), "--scenario",
+               os.path.join(source, "config/scenarios/normal.yaml"), "--time-warp", str(warp),
+               "--seed", str(seed), "--domain", str(100 + seed % 50),
+               "--record", os.path.join(folder, f"warp{warp}-seed{seed}.mcap"),
+               "--max-wall", "900"]
+    out = subprocess.run(command, capture_output=True, text=True).stdout
+    outcome = re.search(r"OUTCOME: ([^,]+), (\d+) attempt\(s\), ([\d.]+) s simulated in "
+                        r"([\d.]+) s wall", out)
+    misses = re.search(r"\(total (\d+)\)", out)
+    trips = re.search(r"gateway trips (\d+)", out)
+    terminal = re.findall(r"t=\s*([\d.]+) s\s+\S+ -> (RECOVERED|SAFE_STOP)", out)
+    if not outcome or not misses:
+        raise RuntimeError(f"usv-stack at warp {warp}, seed {seed} printed no outcome:\n" + out)
+    return {"recovered": outcome.group(1) == "RECOVERED", "attempts": int(outcome.group(2)),
+            "time_s": float(terminal[-1][0]) if terminal else float(outcome.group(3)),
+            "wall_s": float(outcome.group(4)), "misses": int(misses.group(1)),
+            "trips": int(trips.group(1)) if trips else 0}
+
+
+def lockstep_reference(bin_dir, source, seeds, folder):
+    path = os.path.join(folder, "lockstep.json")
+    subprocess.run([os.path.join(bin_dir, "usv-campaign"), "--scenario",
+                    os.path.join(source, "config/scenarios/normal.yaml"), "--runs",
+                    str(len(seeds)), "--seed", str(seeds[0]), "--json", path, "--quiet"],
+                   check=True, capture_output=True)
+    with open(path) as f:
+        runs = json.load(f)["runs"]
+    return {r["seed"]: {"recovered": r["recovered"], "attempts": r["attempts"],
+                        "time_s": r["time_s"]} for r in runs}
+
+
+def same_outcomes(stack, reference, time_tolerance_s):
+    """Per seed: the same outcome and number of attempts, the time to it within tolerance."""
+    for seed, s in stack.items():
+        r = reference[seed]
+        if s["recovered"] != r["recovered"] or s["attempts"] != r["attempts"]:
+            return False
+        if abs(s["time_s"] - r["time_s"]) > time_tolerance_s:
+            return False
+    return True
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("build")
+    parser.add_argument("source")
+    parser.add_argument("--loops", type=int, default=36000, help="latency loops per case")
+    parser.add_argument("--rate", type=float, default=200.0,
+                        help="nav samples per wall second in the latency runs")
+    parser.add_argument("--warps", default="10,20,40,80", help="time-warp factors to try")
+    parser.add_argument("--seeds", type=int, default=4, help="missions per time-warp factor")
+    parser.add_argument("--long-latency", action="store_true",
+                        help="only the one-hour run: 36,000 loops at 10 Hz under load")
+    args = parser.parse_args()
+    bin_dir = os.path.join(args.build, "bin")
+    rows = []
+
+    def row(figure, value, target="", met=None):
+        verdict = "" if met is None else ("met" if met else "MISSED")
+        rows.append((figure, value, target, verdict))
+        say(f"{figure}: {value} {target} {verdict}")
+
+    say(f"{load()}, {os.cpu_count()} cores")
+    if args.long_latency:
+        with CpuHog():
+            lat = chain_latency(bin_dir, args.source, 36000, 10.0)
+        row("latency 1 h at 10 Hz, CPU hog on every core",
+            f"p99 {lat['p99']:.2f} ms, max {lat['max']:.2f} ms, {lat['misses']:.0f} deadline "
+            f"misses, {lat['unanswered']:.0f} unanswered", "0 misses",
+            lat["misses"] == 0 and lat["unanswered"] == 0)
+    else:
+        sim = benchmark_json(os.path.join(bin_dir, "bench_simulator"))
+        for name, label in (("BM_SimulatorBareModel", "bare model"),
+                            ("BM_SimulatorEveryEffect", "every effect")):
+            row(f"simulator physics steps/s ({label})",
+                f"{sim[name]['physics_steps_per_s']:.3g}")
+
+        lock = benchmark_json(os.path.join(bin_dir, "bench_lockstep"))
+        one = lock["BM_LockstepCampaign/jobs:1/min_time:3.000/real_time"]
+        two = lock["BM_LockstepCampaign/jobs:2/min_time:3.000/real_time"]
+        row("lockstep missions/s, normal, --jobs 1", f"{one['missions_per_s']:.0f}")
+        row("lockstep missions/s, normal, --jobs 2", f"{two['missions_per_s']:.0f}")
+        ms300 = one["ms_per_300s_mission"]
+        row("lockstep ms per 300 s mission, one core",
+            f"{ms300:.2f} ms ({one['realtime_factor']:.3g}x real time)", "<= 3 ms",
+            ms300 <= 3.0)
+        ratio = two["realtime_factor"] / one["realtime_factor"]
+        row("lockstep scaling --jobs 2 / --jobs 1", f"{ratio:.2f}x", ">= 1.8x", ratio >= 1.8)
+
+        say(f"latency idle: {load()}")
+        idle = chain_latency(bin_dir, args.source, args.loops, args.rate)
+        with CpuHog():
+            say(f"latency loaded: {load()}")
+            hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
+            hog_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt_priority=20)
+        for label, lat, limit in (("idle", idle, 1.0), ("CPU hog", hog, 5.0),
+                                  ("CPU hog, SCHED_FIFO 20", hog_rt, 5.0)):
+            row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
+                f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
+                f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
+                f"{lat['unanswered']:.0f} unanswered", f"p99 <= {limit:g} ms",
+                lat["p99"] <= limit)
+
+        folder = tempfile.mkdtemp(prefix="usv-bench-")
+        seeds = list(range(1, args.seeds + 1))
+        reference = lockstep_reference(bin_dir, args.source, seeds, folder)
+        best = None
+        for warp in (float(w) for w in args.warps.split(",")):
+            say(f"time warp {warp:g}: {load()}")
+            runs = {seed: stack_run(bin_dir, args.source, warp, seed, folder) for seed in seeds}
+            misses = sum(r["misses"] for r in runs.values())
+            trips = sum(r["trips"] for r in runs.values())
+            matches = same_outcomes(runs, reference, time_tolerance_s=5.0)
+            recovered = sum(r["recovered"] for r in runs.values())
+            say(f"  warp {warp:g}: {misses} misses, {trips} trips, {recovered}/{len(seeds)} "
+                f"recovered, outcomes as lockstep: {matches}; " +
+                ", ".join(f"seed {s}: {r['attempts']} att {r['time_s']:.1f} s "
+                          f"(lockstep {reference[s]['attempts']} att "
+                          f"{reference[s]['time_s']:.1f} s)" for s, r in runs.items()))
+            if misses == 0 and trips == 0 and matches:
+                best = (warp, recovered, runs)
+            else:
+                break
+        shutil.rmtree(folder, ignore_errors=True)
+        if best:
+            warp, recovered, runs = best
+            ref_recovered = sum(reference[s]["recovered"] for s in seeds)
+            row("full DDS stack, largest time warp with 0 misses/trips",
+                f"{warp:g}x ({recovered}/{len(seeds)} recovered, lockstep {ref_recovered}/"
+                f"{len(seeds)}; same attempts per seed, times within 5 s)", ">= 20x",
+                warp >= 20)
+        else:
+            row("full DDS stack, largest time warp with 0 misses/trips",
+                "none of " + args.warps, ">= 20x", False)
+
+        planner = benchmark_json(os.path.join(bin_dir, "bench_planner"),
+                                 "--benchmark_filter=BM_PlanningTimeOverTheGrid")
+        p = next(iter(planner.values()))
+        row("planner p99 (wall / CPU)", f"{p['wall_p99_ms']:.1f} / {p['cpu_p99_ms']:.1f} ms",
+            "<= 50 ms", p["wall_p99_ms"] <= 50.0)
+
+        recorder = os.path.join(bin_dir, "bench_recorder")
+        built = subprocess.run(["cmake", "--build", args.build, "--target", "bench_recorder"],
+                               capture_output=True).returncode == 0
+        if built and os.path.exists(recorder):
+            rec = benchmark_json(recorder)
+            rates = [f"{value:.3g} ({name.split('/')[0]})" for name, b in rec.items()
+                     for key, value in b.items()
+                     if key.endswith("per_s") and ("message" in key or "msg" in key)]
+            row("recorder messages/s", " / ".join(rates) if rates else "n/a")
+        else:
+            row("recorder messages/s", "n/a")
+
+        gap = benchmark_json(os.path.join(bin_dir, "bench_simgap"),
+                             "--benchmark_filter=BM_SimGap900sWavesAndDelay")
+        g = next(iter(gap.values()))
+        seconds = g["real_time"] if g["time_unit"] == "s" else g["real_time"] / 1e3
+        row("sim-gap seconds for a 900 s log", f"{seconds:.2f} s", "<= 10 s", seconds <= 10.0)
+
+    say(f"done: {load()}")
+    width = max(len(r[0]) for r in rows)
+    print()
+    print(f"Performance ({os.cpu_count()} cores, {load()} at the end)")
+    print(f"| {'figure'.ljust(width)} | value | target | |")
+    print(f"|{'-' * (width + 2)}|---|---|---|")
+    for figure, value, target, verdict in rows:
+        print(f"| {figure.ljust(width)} | {value} | {target} | {verdict} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
