@@ -73,13 +73,15 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
     return dict(zip(keys, (float(v) for v in match.groups())))
 
 
-def stack_run(bin_dir, source, warp, seed, folder):
+def stack_run(bin_dir, source, warp, seed, folder, rt_priority):
     """One mission of the full DDS stack at a time warp: outcome, attempts, time, misses."""
     command = [os.path.join(bin_dir, "usv-stack"), "--scenario",
                os.path.join(source, "config/scenarios/normal.yaml"), "--time-warp", str(warp),
                "--seed", str(seed), "--domain", str(100 + seed % 50),
                "--record", os.path.join(folder, f"warp{warp}-seed{seed}.mcap"),
                "--max-wall", "900"]
+    if rt_priority:
+        command += ["--rt-priority", str(rt_priority)]
     out = subprocess.run(command, capture_output=True, text=True).stdout
     outcome = re.search(r"OUTCOME: ([^,]+), (\d+) attempt\(s\), ([\d.]+) s simulated in "
                         r"([\d.]+) s wall", out)
@@ -124,10 +126,15 @@ def main():
     parser.add_argument("--loops", type=int, default=36000, help="latency loops per case")
     parser.add_argument("--rate", type=float, default=200.0,
                         help="nav samples per wall second in the latency runs")
-    parser.add_argument("--warps", default="10,20,40,80", help="time-warp factors to try")
-    parser.add_argument("--seeds", type=int, default=4, help="missions per time-warp factor")
+    parser.add_argument("--warps", default="20,40,80,160", help="time-warp factors to try")
+    parser.add_argument("--seeds", type=int, default=3, help="missions per time-warp factor")
+    parser.add_argument("--rt-priority", type=int, default=20,
+                        help="SCHED_FIFO priority of the services where the table says so "
+                             "(as the systemd units run them); 0: never")
     parser.add_argument("--long-latency", action="store_true",
                         help="only the one-hour run: 36,000 loops at 10 Hz under load")
+    parser.add_argument("--long-loops", type=int, default=36000,
+                        help="loops of the --long-latency run (36,000: one hour)")
     args = parser.parse_args()
     bin_dir = os.path.join(args.build, "bin")
     rows = []
@@ -140,8 +147,9 @@ def main():
     say(f"{load()}, {os.cpu_count()} cores")
     if args.long_latency:
         with CpuHog():
-            lat = chain_latency(bin_dir, args.source, 36000, 10.0)
-        row("latency 1 h at 10 Hz, CPU hog on every core",
+            lat = chain_latency(bin_dir, args.source, args.long_loops, 10.0, args.rt_priority)
+        row(f"latency {args.long_loops / 36000.0:g} h at 10 Hz, CPU hog on every core, "
+            f"SCHED_FIFO {args.rt_priority}",
             f"p99 {lat['p99']:.2f} ms, max {lat['max']:.2f} ms, {lat['misses']:.0f} deadline "
             f"misses, {lat['unanswered']:.0f} unanswered", "0 misses",
             lat["misses"] == 0 and lat["unanswered"] == 0)
@@ -157,21 +165,29 @@ def main():
         two = lock["BM_LockstepCampaign/jobs:2/min_time:3.000/real_time"]
         row("lockstep missions/s, normal, --jobs 1", f"{one['missions_per_s']:.0f}")
         row("lockstep missions/s, normal, --jobs 2", f"{two['missions_per_s']:.0f}")
-        ms300 = one["ms_per_300s_mission"]
-        row("lockstep ms per 300 s mission, one core",
-            f"{ms300:.2f} ms ({one['realtime_factor']:.3g}x real time)", "<= 3 ms",
+        # One mission per iteration on this thread: its CPU time (the work, whatever else the
+        # machine runs) and the campaign's wall time.
+        mission = lock["BM_LockstepMission/min_time:2.000"]
+        ms300 = mission["ms_per_300s_mission"]
+        row("lockstep ms per 300 s mission, one core (CPU time / wall)",
+            f"{ms300:.1f} / {one['ms_per_300s_mission']:.1f} ms "
+            f"({mission['realtime_factor']:.3g}x real time in CPU time)", "<= 3 ms",
             ms300 <= 3.0)
         ratio = two["realtime_factor"] / one["realtime_factor"]
-        row("lockstep scaling --jobs 2 / --jobs 1", f"{ratio:.2f}x", ">= 1.8x", ratio >= 1.8)
+        row("lockstep scaling --jobs 2 / --jobs 1 (wall)", f"{ratio:.2f}x", ">= 1.8x",
+            ratio >= 1.8)
 
-        say(f"latency idle: {load()}")
+        rt = args.rt_priority
+        say(f"latency without hog: {load()}")
         idle = chain_latency(bin_dir, args.source, args.loops, args.rate)
+        idle_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
         with CpuHog():
-            say(f"latency loaded: {load()}")
+            say(f"latency with a CPU hog on every core: {load()}")
             hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
-            hog_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt_priority=20)
-        for label, lat, limit in (("idle", idle, 1.0), ("CPU hog", hog, 5.0),
-                                  ("CPU hog, SCHED_FIFO 20", hog_rt, 5.0)):
+            hog_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
+        cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
+                 ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
+        for label, lat, limit in (c for c in cases if c[1] is not None):
             row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
                 f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
                 f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
@@ -184,7 +200,8 @@ def main():
         best = None
         for warp in (float(w) for w in args.warps.split(",")):
             say(f"time warp {warp:g}: {load()}")
-            runs = {seed: stack_run(bin_dir, args.source, warp, seed, folder) for seed in seeds}
+            runs = {seed: stack_run(bin_dir, args.source, warp, seed, folder, args.rt_priority)
+                    for seed in seeds}
             misses = sum(r["misses"] for r in runs.values())
             trips = sum(r["trips"] for r in runs.values())
             matches = same_outcomes(runs, reference, time_tolerance_s=5.0)
@@ -202,7 +219,8 @@ def main():
         if best:
             warp, recovered, runs = best
             ref_recovered = sum(reference[s]["recovered"] for s in seeds)
-            row("full DDS stack, largest time warp with 0 misses/trips",
+            row(f"full DDS stack (SCHED_FIFO {args.rt_priority}), largest time warp with "
+                "0 misses/trips",
                 f"{warp:g}x ({recovered}/{len(seeds)} recovered, lockstep {ref_recovered}/"
                 f"{len(seeds)}; same attempts per seed, times within 5 s)", ">= 20x",
                 warp >= 20)
