@@ -70,7 +70,10 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
     if not match:
         raise RuntimeError("bench_chain_latency printed no figures:\n" + out)
     keys = ["loops", "unanswered", "p50", "p99", "p999", "max", "over_100ms", "misses", "trips"]
-    return dict(zip(keys, (float(v) for v in match.groups())))
+    figures = dict(zip(keys, (float(v) for v in match.groups())))
+    by_service = re.search(r"deadline misses by service: (.*)", out)
+    figures["by_service"] = by_service.group(1).strip() if by_service else ""
+    return figures
 
 
 def stack_run(bin_dir, source, warp, seed, folder, rt_priority):
@@ -148,10 +151,11 @@ def main():
     if args.long_latency:
         with CpuHog():
             lat = chain_latency(bin_dir, args.source, args.long_loops, 10.0, args.rt_priority)
-        row(f"latency {args.long_loops / 36000.0:g} h at 10 Hz, CPU hog on every core, "
+        row(f"latency {args.long_loops / 600.0:g} min at 10 Hz, CPU hog on every core, "
             f"SCHED_FIFO {args.rt_priority}",
-            f"p99 {lat['p99']:.2f} ms, max {lat['max']:.2f} ms, {lat['misses']:.0f} deadline "
-            f"misses, {lat['unanswered']:.0f} unanswered", "0 misses",
+            f"p50 {lat['p50']:.2f} / p99 {lat['p99']:.2f} / p99.9 {lat['p999']:.2f} / max "
+            f"{lat['max']:.2f} ms, {lat['misses']:.0f} deadline misses ({lat['by_service']}), "
+            f"{lat['trips']:.0f} gateway trips, {lat['unanswered']:.0f} unanswered", "0 misses",
             lat["misses"] == 0 and lat["unanswered"] == 0)
     else:
         sim = benchmark_json(os.path.join(bin_dir, "bench_simulator"))
