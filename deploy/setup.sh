@@ -65,16 +65,20 @@ install_packages() {
 }
 
 # The reference MCAP reader (TypeScript, from the npm registry) that the tests use to check
-# our recordings independently. Installed into the build tree without a lock file.
+# our recordings independently, and playwright-core, which drives Debian's chromium in the
+# report test (it never downloads a browser). Installed into the build tree without a lock
+# file, both in one npm call (a second --no-save install would prune the first).
 install_node_tools() {
   local tools="$build_dir/tools"
-  if [ ! -f "$tools/node_modules/@mcap/core/package.json" ]; then
-    log "installing @mcap/core (reference MCAP reader) into $tools"
+  if [ ! -f "$tools/node_modules/@mcap/core/package.json" ] ||
+     [ ! -f "$tools/node_modules/playwright-core/package.json" ]; then
+    log "installing @mcap/core (reference MCAP reader) and playwright-core into $tools"
     mkdir -p "$tools"
-    if ! npm install --no-save --no-package-lock --no-audit --no-fund --prefix "$tools" \
-      @mcap/core@2.2.2 > "$tools/npm-install.log" 2>&1; then
+    if ! PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --no-save --no-package-lock --no-audit \
+      --no-fund --prefix "$tools" @mcap/core@2.2.2 playwright-core@1.66.0 \
+      > "$tools/npm-install.log" 2>&1; then
       cat "$tools/npm-install.log" >&2
-      echo "setup.sh: could not install @mcap/core from the npm registry (log above)" >&2
+      echo "setup.sh: could not install the node tools from the npm registry (log above)" >&2
       exit 1
     fi
   fi

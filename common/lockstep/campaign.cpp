@@ -122,6 +122,11 @@ void quantize_result(RunResult& r) {
     c.closing_speed_ms = quantize(c.closing_speed_ms);
   }
   for (TransitionRecord& t : r.transitions) t.t_s = quantize(t.t_s);
+  for (PathSample& p : r.path) {
+    for (double* v : {&p.t_s, &p.x_m, &p.y_m, &p.auv_x_m, &p.auv_y_m, &p.auv_psi_rad}) {
+      *v = quantize(*v);
+    }
+  }
 }
 
 void write_proportion(JsonWriter& w, const std::string& key, const Proportion& p) {
@@ -145,9 +150,16 @@ void write_distribution(JsonWriter& w, const std::string& key, const Distributio
 
 }  // namespace
 
+bool keeps_path(int index, int runs, int count) {
+  if (count <= 0 || runs <= 0) return false;
+  const int stride = (runs + count - 1) / count;
+  return index % stride == 0;
+}
+
 std::vector<RunResult> run_campaign(const RunSetup& setup, const CampaignSpec& spec, int jobs,
                                     int shard_index, int shard_count,
-                                    const std::function<void(int, int, int)>& progress) {
+                                    const std::function<void(int, int, int)>& progress,
+                                    int path_runs) {
   std::vector<int> indices;
   for (int i = 0; i < spec.runs; ++i) {
     if (i % shard_count == shard_index) indices.push_back(i);
@@ -160,7 +172,10 @@ std::vector<RunResult> run_campaign(const RunSetup& setup, const CampaignSpec& s
     while (true) {
       const std::size_t slot = next.fetch_add(1);
       if (slot >= indices.size()) return;
-      RunResult r = run_mission(setup, spec.base_seed + static_cast<std::uint64_t>(indices[slot]));
+      RunOptions options;
+      if (keeps_path(indices[slot], spec.runs, path_runs)) options.path_period_s = kPathPeriodS;
+      RunResult r =
+          run_mission(setup, spec.base_seed + static_cast<std::uint64_t>(indices[slot]), options);
       quantize_result(r);
       results[slot] = std::move(r);
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -225,6 +240,14 @@ std::string campaign_json(const CampaignSpec& spec, const std::vector<RunResult>
       w.end_object();
     }
     w.end_array();
+    if (!r.path.empty()) {
+      // [t_s, x_m, y_m, auv_x_m, auv_y_m, auv_psi_rad] per sample.
+      w.begin_array("path");
+      for (const PathSample& p : r.path) {
+        w.numbers("", {p.t_s, p.x_m, p.y_m, p.auv_x_m, p.auv_y_m, p.auv_psi_rad});
+      }
+      w.end_array();
+    }
     w.end_object();
   }
   w.end_array();
@@ -306,6 +329,13 @@ std::vector<RunResult> read_campaign_json(const std::string& path, CampaignSpec&
       r.transitions.push_back(TransitionRecord{t["t_s"].as<double>(), t["from"].as<std::string>(),
                                                t["to"].as<std::string>(), t["attempt"].as<int>(),
                                                t["reason"].as<std::string>()});
+    }
+    const YAML::Node path_node = n["path"];
+    for (std::size_t k = 0; path_node && k < path_node.size(); ++k) {
+      const YAML::Node p = path_node[k];
+      if (p.size() != 6) throw std::runtime_error(path + ": a path sample needs 6 numbers");
+      r.path.push_back(PathSample{p[0].as<double>(), p[1].as<double>(), p[2].as<double>(),
+                                  p[3].as<double>(), p[4].as<double>(), p[5].as<double>()});
     }
     runs.push_back(std::move(r));
   }

@@ -61,11 +61,18 @@ struct Aggregate {
 };
 Aggregate aggregate(const std::vector<RunResult>& runs, int max_attempts);
 
+/// Which runs keep their path (RunResult::path, a sample every kPathPeriodS) for the
+/// campaign report's overlaid paths: about `count` runs spread evenly over the campaign's
+/// indices, so the choice depends neither on shards nor on jobs, and memory stays bounded.
+bool keeps_path(int index, int runs, int count);
+inline constexpr double kPathPeriodS = 1.0;
+
 /// Runs the campaign's indices of one shard on `jobs` threads. `progress(done, total,
-/// recovered)` is called from one thread at a time.
+/// recovered)` is called from one thread at a time. `path_runs`: see keeps_path().
 std::vector<RunResult> run_campaign(const RunSetup& setup, const CampaignSpec& spec, int jobs,
                                     int shard_index, int shard_count,
-                                    const std::function<void(int, int, int)>& progress = {});
+                                    const std::function<void(int, int, int)>& progress = {},
+                                    int path_runs = 0);
 
 std::string campaign_json(const CampaignSpec& spec, const std::vector<RunResult>& runs,
                           int max_attempts);

@@ -98,6 +98,7 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
   const double dt = sim_params.io_period_s;
   const double time_limit_s = sp.mission.mission_timeout_s + 5.0;
   double terminal_since_s = -1.0;
+  double next_path_sample_s = 0.0;
   if (options.trace) {
     *options.trace << "t_s,phase,attempt,x_m,y_m,psi_deg,u,v,r,demand_x,demand_y,demand_n,"
                       "tip_along_m,tip_cross_m,predicted_sideways_m,heading_ref_deg,"
@@ -149,6 +150,10 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
           result.near_auv_wash_toward_auv_s += dt;
         }
       }
+    }
+    if (options.path_period_s > 0.0 && t_s >= next_path_sample_s - 1e-9) {
+      result.path.push_back(PathSample{t_s, usv.x(), usv.y(), nose.x_m, nose.y_m, nose.psi_rad});
+      next_path_sample_s = t_s + options.path_period_s;
     }
     if (options.trace) {
       *options.trace << t_s << ',' << mission::phase_name(out.phase) << ',' << out.attempt << ','

@@ -38,6 +38,13 @@ struct TransitionRecord {
   std::string reason;
 };
 
+/// A point of a run's path (true poses), for the overlaid paths of the campaign report.
+struct PathSample {
+  double t_s = 0.0;
+  double x_m = 0.0, y_m = 0.0;                             // USV, local NED
+  double auv_x_m = 0.0, auv_y_m = 0.0, auv_psi_rad = 0.0;  // AUV nose, local NED
+};
+
 struct RunResult {
   std::uint64_t seed = 0;
   bool recovered = false;      // the mission says RECOVERED and the AUV is truly latched
@@ -52,11 +59,13 @@ struct RunResult {
   double near_auv_wash_toward_auv_s = 0.0;  // ... with their stream pointing at the AUV
   double start_distance_m = 0.0;
   double start_bearing_deg = 0.0;
+  std::vector<PathSample> path;  // every RunOptions::path_period_s; empty unless asked for
 };
 
 struct RunOptions {
   std::ostream* trace = nullptr;  // per-tick CSV when set
   double near_auv_radius_m = 10.0;
+  double path_period_s = 0.0;  // keep RunResult::path samples this often [s]; 0 = none
 };
 
 /// Everything a run needs that does not change between runs (const, shared by threads).

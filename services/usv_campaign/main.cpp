@@ -14,6 +14,8 @@
 #include "lockstep/campaign.hpp"
 #include "lockstep/runner.hpp"
 #include "lockstep/scenario.hpp"
+#include "report/campaign_report.hpp"
+#include "report/page.hpp"
 
 namespace {
 
@@ -50,12 +52,35 @@ int write_output(const std::string& path, const std::string& text) {
   return 0;
 }
 
+/// The campaign report (--report DIR).
+int write_report(const std::string& dir, const std::string& gnuplot_path,
+                 const usv::report::CampaignData& campaign, bool quiet) {
+  if (dir.empty()) return 0;
+  try {
+    const usv::report::Gnuplot gnuplot = usv::report::Gnuplot::find(gnuplot_path);
+    usv::report::make_directories(dir);
+    auto progress = [quiet](int done, int total, const std::string& what) {
+      if (quiet) return;
+      std::fprintf(stderr, "\rreport [%d/%d] %-20s", done, total, what.c_str());
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+    usv::report::write_campaign_report(campaign, gnuplot, dir, progress);
+    std::cout << "report: " << dir << "/index.html\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "usv-campaign: report: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_path, json_path, preset_name,
-      shard_text = "0/1", merge_list, seed_text = "1", trace_path, overrides, preset_overrides;
+      shard_text = "0/1", merge_list, seed_text = "1", trace_path, overrides, preset_overrides,
+      report_dir, gnuplot_path;
   int runs = 100;
+  int report_paths = 50;
   int jobs = 1;
   bool quiet = false;
   usv::cli::ArgParser args("usv-campaign",
@@ -80,6 +105,16 @@ int main(int argc, char** argv) {
               "YAML overrides of the scenario, e.g. \"{mission: {max_attempts: 5}}\"", "YAML");
   args.option("--set-preset", preset_overrides,
               "YAML overrides of the preset, e.g. \"{recovery: {K_d_psi: 20000}}\"", "YAML");
+  args.option("--report", report_dir,
+              "write a report (index.html: success table, histogram of the sideways error at "
+              "contact, overlaid paths) into DIR; with --merge the paths kept in the files",
+              "DIR");
+  args.option("--report-paths", report_paths,
+              "runs, spread evenly over the campaign, whose paths the report overlays (and "
+              "--json keeps)",
+              "N");
+  args.option("--gnuplot", gnuplot_path, "gnuplot executable for --report (default: on PATH)",
+              "FILE");
   args.flag("--quiet", quiet, "no progress line");
   args.epilog(
       "Examples:\n"
@@ -90,6 +125,7 @@ int main(int argc, char** argv) {
       "  usv-campaign --scenario config/scenarios/normal.yaml --runs 1000 --shard 1/2 "
       "--json b.json\n"
       "  usv-campaign --merge a.json,b.json --json normal.json   # identical to the full run\n"
+      "  usv-campaign --scenario config/scenarios/normal.yaml --runs 200 --report normal-report\n"
       "Exit codes: 0 done, 1 error, 2 bad command line.");
   args.parse_or_exit(argc, argv);
 
@@ -122,7 +158,11 @@ int main(int argc, char** argv) {
                   << " runs\n";
       }
       std::cout << usv::lockstep::summary_text(spec, usv::lockstep::aggregate(all, max_attempts));
-      return write_output(json_path, usv::lockstep::campaign_json(spec, all, max_attempts));
+      if (write_output(json_path, usv::lockstep::campaign_json(spec, all, max_attempts)) != 0) {
+        return 1;
+      }
+      return write_report(report_dir, gnuplot_path, {spec, max_attempts, std::move(all), 0.0},
+                          quiet);
     }
     if (scenario_path.empty()) {
       std::cerr << "usv-campaign: --scenario is required (or --merge)\n" << args.usage();
@@ -131,6 +171,10 @@ int main(int argc, char** argv) {
     int shard_index = 0, shard_count = 1;
     if (!parse_shard(shard_text, shard_index, shard_count)) {
       std::cerr << "usv-campaign: --shard wants i/n with 0 <= i < n, got '" << shard_text << "'\n";
+      return 2;
+    }
+    if (report_paths < 0) {
+      std::cerr << "usv-campaign: --report-paths must be 0 or more\n";
       return 2;
     }
     if (runs < 1) {
@@ -188,10 +232,15 @@ int main(int argc, char** argv) {
                    100.0 * recovered / done);
       if (done == total) std::fprintf(stderr, "\n");
     };
-    const auto results =
-        usv::lockstep::run_campaign(setup, spec, jobs, shard_index, shard_count, progress);
+    auto results = usv::lockstep::run_campaign(setup, spec, jobs, shard_index, shard_count,
+                                               progress, report_dir.empty() ? 0 : report_paths);
     std::cout << usv::lockstep::summary_text(spec, usv::lockstep::aggregate(results, max_attempts));
-    return write_output(json_path, usv::lockstep::campaign_json(spec, results, max_attempts));
+    if (write_output(json_path, usv::lockstep::campaign_json(spec, results, max_attempts)) != 0) {
+      return 1;
+    }
+    return write_report(report_dir, gnuplot_path,
+                        {spec, max_attempts, std::move(results), setup.preset.rv_distance_m},
+                        quiet);
   } catch (const usv::config::ConfigError& e) {
     std::cerr << "usv-campaign: " << e.what() << "\n";
     return 1;
