@@ -147,7 +147,7 @@ std::vector<std::string> write_campaign_report(
   }
 
   page.heading("Figures");
-  const int total = 2;
+  const int total = 3;
   // Histogram of the sideways error at contact, latched stacked on the rest.
   if (progress) progress(0, total, "sideways_histogram");
   const Histogram h = sideways_histogram(campaign.runs);
@@ -255,12 +255,27 @@ std::vector<std::string> write_campaign_report(
   if (paths.empty()) {
     page.omitted(overlay.title, "the campaign kept no paths (usv-campaign --report keeps them)");
   } else {
+    overlay.tic_step = 0.0;
     const std::string file = gnuplot.render(overlay, out_dir);
     page.figure(file,
                 "The USV's true path relative to the AUV (AUV nose at the origin, its heading "
                 "up), for an evenly spread sample of the runs (one point a second); blue: "
                 "recovered, red: not recovered. Each run is replayable alone from its seed.");
     files.push_back(file);
+    // The same, near the AUV: approach, alignment and the recovery runs.
+    Figure near = overlay;
+    near.name = "paths_overlay_near";
+    near.title = "Paths near the AUV (" + std::to_string(paths.size()) + " runs)";
+    const double half = std::max(30.0, 1.5 * campaign.rv_distance_m);
+    near.x_range = std::make_pair(-half, half);
+    near.panels[0].y_range =
+        std::make_pair(0.5 * campaign.rv_distance_m - half, 0.5 * campaign.rv_distance_m + half);
+    near.tic_step = nice_step(2.0 * half, 8);
+    const std::string near_file = gnuplot.render(near, out_dir);
+    page.figure(near_file,
+                "The same paths cropped to the AUV's surroundings: the approach of the RV point, "
+                "the alignment and the recovery runs along the AUV axis.");
+    files.push_back(near_file);
   }
   if (progress) progress(total, total, "index.html");
 

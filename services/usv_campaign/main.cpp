@@ -232,8 +232,9 @@ int main(int argc, char** argv) {
                    100.0 * recovered / done);
       if (done == total) std::fprintf(stderr, "\n");
     };
-    auto results = usv::lockstep::run_campaign(setup, spec, jobs, shard_index, shard_count,
-                                               progress, report_dir.empty() ? 0 : report_paths);
+    auto results = usv::lockstep::run_campaign(
+        setup, spec, jobs, shard_index, shard_count, progress,
+        report_dir.empty() && !args.given("--report-paths") ? 0 : report_paths);
     std::cout << usv::lockstep::summary_text(spec, usv::lockstep::aggregate(results, max_attempts));
     if (write_output(json_path, usv::lockstep::campaign_json(spec, results, max_attempts)) != 0) {
       return 1;

@@ -224,7 +224,8 @@ TEST(CampaignReport, TenRunsGiveTheSuccessTableHistogramAndOverlaidPaths) {
   const std::string html = read(dir + "/report/index.html");
   ASSERT_FALSE(html.empty()) << campaign.output();
   const std::vector<std::string> images = images_of(html);
-  EXPECT_EQ(images, (std::vector<std::string>{"sideways_histogram.svg", "paths_overlay.svg"}));
+  EXPECT_EQ(images, (std::vector<std::string>{"sideways_histogram.svg", "paths_overlay.svg",
+                                              "paths_overlay_near.svg"}));
   for (const std::string& svg : images) EXPECT_GT(file_size(dir + "/report/" + svg), 2000) << svg;
   EXPECT_NE(html.find("recovered [95 % CI]"), std::string::npos);
   EXPECT_NE(html.find("<td>calm</td>"), std::string::npos);
