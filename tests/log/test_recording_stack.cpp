@@ -140,9 +140,8 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
 
   // The reference reader opens the cut file and finds the same messages.
   const std::string tools = std::string(USV_BINARY_DIR) + "/tools/node_modules";
-  if (::access((tools + "/@mcap/core/package.json").c_str(), R_OK) != 0) {
-    GTEST_SKIP() << "reference reader not installed (deploy/setup.sh)";
-  }
+  ASSERT_EQ(::access((tools + "/@mcap/core/package.json").c_str(), R_OK), 0)
+      << "reference reader not installed (deploy/setup.sh)";
   Process node({"/usr/bin/env", "NODE_PATH=" + tools, "node",
                 std::string(USV_SOURCE_DIR) + "/tests/mcap/read_with_reference.js", m.killed,
                 "--stream"});

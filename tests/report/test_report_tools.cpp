@@ -129,7 +129,7 @@ TEST_F(ReportOfAStackRun, WritesEveryFigureAndThePageReferencesEachOne) {
 
 TEST_F(ReportOfAStackRun, PageLoadsInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
   ASSERT_EQ(report_code_, 0) << report_output_;
-  if (!browser_available()) GTEST_SKIP() << kBrowserMissing;
+  ASSERT_TRUE(browser_available()) << kBrowserMissing;
   const std::string screenshot = dir_ + "/screenshot.png";
   const PageCheck check = check_page(dir_ + "/report/index.html", screenshot);
   EXPECT_EQ(check.exit_code, 0) << check.output;
@@ -143,7 +143,7 @@ TEST_F(ReportOfAStackRun, PageLoadsInHeadlessChromiumWithoutErrorsAndIsNotBlank)
 }
 
 TEST(PageCheck, CatchesAScriptErrorAndAMissingFigure) {
-  if (!browser_available()) GTEST_SKIP() << kBrowserMissing;
+  ASSERT_TRUE(browser_available()) << kBrowserMissing;
   const std::string dir = work_dir("broken-page");
   {
     std::ofstream page(dir + "/index.html");

@@ -42,7 +42,9 @@ TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
   // The reference MCAP reader (deploy/setup.sh installs it) reads the same file, indexes and
   // CRCs included.
   const std::string tools = std::string(USV_BINARY_DIR) + "/tools/node_modules";
-  if (::access((tools + "/@mcap/core/package.json").c_str(), R_OK) == 0) {
+  ASSERT_EQ(::access((tools + "/@mcap/core/package.json").c_str(), R_OK), 0)
+      << "reference reader not installed (deploy/setup.sh)";
+  {
     Process node({"/usr/bin/env", "NODE_PATH=" + tools, "node",
                   std::string(USV_SOURCE_DIR) + "/tests/mcap/read_with_reference.js", record});
     EXPECT_EQ(node.wait(60s), 0) << node.output();
