@@ -245,6 +245,41 @@ void declare(config::Schema& s, VelocityBiasParams& p) {
   s.number("r", p.r_rads, 0.0, {-0.5, 0.5}, "rad/s", "bias of the measured yaw rate");
 }
 
+void declare(config::Schema& s, StingerAsymmetryParams& p) {
+  s.flag("enabled", p.enabled, false, "switch the Stinger-induced yaw asymmetry on (2.3.1)");
+  s.number("yaw_moment_per_neg_surge", p.yaw_moment_per_neg_surge, 1.0, {-500.0, 500.0}, "N m/%",
+           "extra yaw moment per percent of negative surge demand (k7_neg off by it)");
+  s.flag("when_raised", p.when_raised, false,
+         "act with the Stinger raised too (default: in proportion to how far it is submerged)");
+}
+
+Vector3 stinger_asymmetry_force(const StingerAsymmetryParams& p, const Vector3& jet_demand_pct,
+                                double stinger_fraction) {
+  if (!p.enabled) return Vector3::Zero();
+  // Section 2.3.1: the asymmetry grows with the (negative) surge demand; eq. 2.2's k7_neg
+  // term is linear in x_d, so an error c of k7_neg is N_extra = c max(0, -x_d).
+  const double share = p.when_raised ? 1.0 : std::clamp(stinger_fraction, 0.0, 1.0);
+  return Vector3(0.0, 0.0, share * p.yaw_moment_per_neg_surge * std::max(0.0, -jet_demand_pct.x()));
+}
+
+void declare(config::Schema& s, InertiaMismatchParams& p) {
+  s.flag("enabled", p.enabled, false, "switch the true-inertia scales on");
+  s.number("iz_scale", p.iz_scale, 1.0, {0.2, 5.0}, "-", "true I_z over the model's (both models)");
+  s.number("m_scale", p.m_scale, 1.0, {0.2, 5.0}, "-", "true m over the model's (both models)");
+}
+
+model::VesselParams with_inertia_mismatch(const model::VesselParams& vessel,
+                                          const InertiaMismatchParams& p) {
+  model::VesselParams out = vessel;
+  if (!p.enabled) return out;
+  // Eq. 2.1: m enters M (and m x_g) and C(nu); I_z enters M.
+  for (model::HydroParams* hydro : {&out.raised, &out.submerged}) {
+    hydro->m *= p.m_scale;
+    hydro->I_z *= p.iz_scale;
+  }
+  return out;
+}
+
 Vector3 current_velocity_ned(const CurrentParams& p) {
   if (!p.enabled) return Vector3::Zero();
   const double a = core::deg2rad(p.direction_deg);

@@ -13,6 +13,8 @@
 //   world_force         section 3.4.2, eq. 3.8, plus gusts (beyond the thesis).
 //   current             beyond the thesis' eq. 3.8: a true current as a velocity (Fossen's
 //                       irrotational current: C and D act on the velocity relative to water).
+//   stinger_asymmetry   section 2.3.1: a skewed Stinger turns the USV when it reverses.
+//   inertia_mismatch    the true m and I_z of eq. 2.1 differ from the model's.
 #include <cstdint>
 #include <deque>
 #include <vector>
@@ -241,5 +243,38 @@ struct VelocityBiasParams {
   double r_rads = 0.0;
 };
 void declare(config::Schema& schema, VelocityBiasParams& params);
+
+// ---------------------------------------------------------------------------------------------
+// stinger_asymmetry (section 2.3.1, fig. 2.8/2.9): a Stinger not mounted on the centre line
+// and parallel to x gives a yaw moment that grows with the negative surge demand (the yaw
+// rate in a reversing zig-zag is almost entirely positive). Modelled as the k7_neg term of
+// eq. 2.2 being off by c: N_extra = c max(0, -x_d), x_d the surge demand the jets produce.
+// It acts in proportion to how far the Stinger is submerged (fig. 2.8/2.9 are submerged
+// runs), or in both states when `when_raised` is set (a skewed jet allocation).
+struct StingerAsymmetryParams {
+  bool enabled = false;
+  double yaw_moment_per_neg_surge = 1.0;  // c [N m per % of negative surge demand]
+  bool when_raised = false;
+};
+void declare(config::Schema& schema, StingerAsymmetryParams& params);
+/// The extra generalised force [0, 0, N_extra] in BODY for the jets' demand [%] and the
+/// Stinger fraction (0 raised, 1 submerged); zero when disabled.
+Vector3 stinger_asymmetry_force(const StingerAsymmetryParams& params, const Vector3& jet_demand_pct,
+                                double stinger_fraction);
+
+// ---------------------------------------------------------------------------------------------
+// inertia_mismatch: the true mass m and moment of inertia I_z of eq. 2.1 (M and C(nu)) are
+// the model's times these scales, in both Stinger models (tables 2.2 and 2.3). Section 4.1.1
+// (eq. 4.1/4.2): I_z was estimated from the angular acceleration near zero yaw rate and "is
+// especially uncertain".
+struct InertiaMismatchParams {
+  bool enabled = false;
+  double iz_scale = 1.0;
+  double m_scale = 1.0;
+};
+void declare(config::Schema& schema, InertiaMismatchParams& params);
+/// The vessel with m and I_z of both models scaled (unchanged when disabled).
+model::VesselParams with_inertia_mismatch(const model::VesselParams& vessel,
+                                          const InertiaMismatchParams& params);
 
 }  // namespace usv::sim

@@ -40,6 +40,8 @@ void declare(config::Schema& s, SimParams& p) {
   s.group("waves", p.waves, "wave forces (eq. 3.5-3.7, table 3.2)");
   s.group("world_force", p.world_force, "wind and current as one force (eq. 3.8), gusts");
   s.group("current", p.current, "true current as a velocity (beyond the thesis)");
+  s.group("stinger_asymmetry", p.stinger_asymmetry, "Stinger-induced yaw asymmetry (2.3.1)");
+  s.group("inertia_mismatch", p.inertia_mismatch, "true m and I_z over the model's");
   s.group("jets", p.jets, "the jets' view of the demands (2.1.2, 3.2.1)");
   s.group("auv", p.auv, "AUV dynamics (beyond the thesis, 6.3)");
   s.group("auv_fix", p.auv_fix, "AUV pose fixes: rate, jitter, dropout, noise");
@@ -110,7 +112,7 @@ Vector3 body_to_ned(double psi_rad, double x_m, double y_m) {
 }  // namespace
 
 Simulator::Simulator(const model::VesselParams& vessel, const SimParams& params, std::uint64_t seed)
-    : vessel_(vessel),
+    : vessel_(with_inertia_mismatch(vessel, params.inertia_mismatch)),
       params_(params),
       seed_(seed),
       integrator_(params.integrator == "euler" ? Integrator::kEuler : Integrator::kRk4),
@@ -242,7 +244,10 @@ void Simulator::physics_step(double dt) {
   } else {
     jet_demand_ = active_demand_;
   }
-  const Vector3 force = model_.thrust(jet_demand_) + disturbance;
+  const Vector3 force =
+      model_.thrust(jet_demand_) +
+      stinger_asymmetry_force(params_.stinger_asymmetry, jet_demand_, stinger_fraction_) +
+      disturbance;
   const Vector3 current = current_velocity_ned(params_.current);
 
   if (integrator_ == Integrator::kEuler) {

@@ -13,7 +13,7 @@
 //      result, the active demand, is held for the period (zero-order hold);
 //   2. the Stinger state machine advances (raised, lowering, submerged, raising);
 //   3. io_period / internal_step physics steps: disturbances advance, then RK4 (or Euler) on
-//        M nu_r_dot + C(nu_r) nu_r + D(nu_r) nu_r = f(tau_active) + tau_wave + tau_world
+//        M nu_r_dot + C(nu_r) nu_r + D(nu_r) nu_r = f(tau_active) + tau_asym + tau_wave + tau_world
 //        eta_dot = R(psi) nu_r + [V_current; 0]
 //      with nu_r the velocity relative to the water (nu_r = nu without current);
 //   4. the AUV moves, contact is checked, the navigation sample and AUV fix are taken.
@@ -67,6 +67,8 @@ struct SimParams {
   WaveParams waves;
   WorldForceParams world_force;
   CurrentParams current;
+  StingerAsymmetryParams stinger_asymmetry;
+  InertiaMismatchParams inertia_mismatch;
   JetParams jets;
   AuvParams auv;
   AuvFixParams auv_fix;

@@ -48,11 +48,11 @@ const std::vector<Candidate>& candidate_library() {
        {0.005, 0.005, 0.001}},
       {EffectKind::kWaves,
        "waves",
-       {"gain", "natural_frequency_rad_s", "damping"},
-       {0.0, 0.2, 0.01},
-       {1e5, 5.0, 1.0},
-       {0.0, 1.4, 0.1},
-       {100.0, 0.1, 0.02}},
+       {"gain_north", "gain_east", "gain_yaw", "natural_frequency_rad_s", "damping"},
+       {0.0, 0.0, 0.0, 0.2, 0.01},
+       {1e5, 1e5, 1e5, 5.0, 1.0},
+       {0.0, 0.0, 0.0, 1.4, 0.1},
+       {100.0, 100.0, 100.0, 0.1, 0.02}},
   };
   return library;
 }
@@ -84,7 +84,8 @@ std::vector<double> get_internal(const EffectSet& e, EffectKind kind) {
     case EffectKind::kVelocityBias:
       return {e.velocity_bias.x(), e.velocity_bias.y(), e.velocity_bias.z()};
     case EffectKind::kWaves:
-      return {e.wave_gain, e.wave_natural_frequency, e.wave_damping};
+      return {e.wave_gain_north, e.wave_gain_east, e.wave_gain_yaw, e.wave_natural_frequency,
+              e.wave_damping};
   }
   return {};
 }
@@ -116,9 +117,11 @@ void set_internal(EffectSet& e, EffectKind kind, const std::vector<double>& p) {
       e.velocity_bias = Vector3(p.at(0), p.at(1), p.at(2));
       break;
     case EffectKind::kWaves:
-      e.wave_gain = p.at(0);
-      e.wave_natural_frequency = p.at(1);
-      e.wave_damping = p.at(2);
+      e.wave_gain_north = p.at(0);
+      e.wave_gain_east = p.at(1);
+      e.wave_gain_yaw = p.at(2);
+      e.wave_natural_frequency = p.at(3);
+      e.wave_damping = p.at(4);
       break;
   }
 }

@@ -14,7 +14,8 @@
 //                                                percent of negative surge demand
 //   inertia_mismatch   {iz_scale, m_scale}       true I_z and m over the model's
 //   velocity_bias      {u, v, r}                 constant bias of the measured velocities
-//   waves              {gain, natural_frequency_rad_s, damping} eq. 3.5-3.7 (stochastic)
+//   waves              {gain_north, gain_east, gain_yaw, natural_frequency_rad_s, damping}
+//                                                eq. 3.5-3.7 (stochastic): K_w per NED DOF
 #include <map>
 #include <string>
 #include <vector>
@@ -58,7 +59,9 @@ struct EffectSet {
   Vector3 velocity_bias = Vector3::Zero();  // [u m/s, v m/s, r rad/s]
   // Waves (eq. 3.5-3.7) are stochastic: the deterministic replay does not draw them; the
   // workflow detects them from the residual spectrum and the generator draws them.
-  double wave_gain = 0.0;               // K_w [N per unit white noise]
+  double wave_gain_north = 0.0;         // K_w of the NED x force [N per unit white noise]
+  double wave_gain_east = 0.0;          // K_w of the NED y force [N]
+  double wave_gain_yaw = 0.0;           // K_w of yaw [N m per unit white noise]
   double wave_natural_frequency = 1.4;  // omega_n [rad/s]
   double wave_damping = 0.1;            // lambda [-]
 };

@@ -3,8 +3,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
-#include "sim/effects.hpp"
-#include "simgap/replay.hpp"
+#include "simgap/output.hpp"
 
 namespace usv::simgap {
 
@@ -49,42 +48,38 @@ Log demand_schedule(const GeneratorOptions& o, core::RandomStream& random) {
   return log;
 }
 
-Log simulate_log(const model::VesselParams& vessel, const Log& schedule, const EffectSet& effects,
-                 const GeneratorOptions& o, core::RandomStream& random) {
+sim::SimParams hidden_effects_params(const EffectSet& effects, const GeneratorOptions& o) {
+  sim::SimParams params = simulator_params(effects, o.noise_std);
+  params.integrator = o.integrator;
+  params.io_period_s = o.period_s;
+  sim::validate(params);
+  return params;
+}
+
+Log simulate_log(const model::VesselParams& vessel, const Log& schedule,
+                 const sim::SimParams& params, std::uint64_t seed) {
   Log log = schedule;
-  for (auto& e : log.eta) e.setZero();
-  for (auto& v : log.nu) v.setZero();
-  ReplayOptions replay;
-  replay.step_s = o.step_s;
-  if (effects.wave_gain > 0.0) {
-    // Waves from the simulator's own implementation of eq. 3.5-3.7 (sim::WaveForce, table
-    // 3.2 form), stepped at the physics step and averaged over each sample period.
-    sim::WaveParams waves;
-    waves.enabled = true;
-    waves.gain.assign(3, effects.wave_gain);
-    waves.damping.assign(3, effects.wave_damping);
-    waves.natural_frequency.assign(3, effects.wave_natural_frequency);
-    const int sub = std::max(1, static_cast<int>(std::lround(o.period_s / o.step_s)));
-    sim::WaveForce force(waves, o.period_s / sub,
-                         static_cast<std::uint64_t>(random.uniform() * 4294967296.0));
-    replay.extra_force_ned.assign(log.size(), Vector3::Zero());
-    for (auto& sample : replay.extra_force_ned) {
-      for (int i = 0; i < sub; ++i) sample += force.step();
-      sample /= sub;
-    }
-  }
-  // Replay from rest with a noise-free "log" to get the truth.
-  const ReplayEngine engine(vessel, log);
-  const ReplayResult truth = engine.run(effects, replay);
+  sim::Simulator simulator(vessel, params, seed);
+  // From rest at the origin; the AUV far away (it plays no part in these logs).
+  simulator.reset(Vector3::Zero(), Vector3::Zero(), core::Pose2D{1e5, 1e5, 0.0});
   for (std::size_t k = 0; k < log.size(); ++k) {
-    log.eta[k] = truth.eta[k];
-    log.eta[k].z() = core::ssa(truth.eta[k].z());
+    simulator.set_stinger(log.stinger[k] ? sim::StingerState::kSubmerged
+                                         : sim::StingerState::kRaised);
+    const sim::NavMeasurement nav = simulator.navigation();
+    log.eta[k] = nav.eta;
     if (log.eta[k].z() == -core::kPi) log.eta[k].z() = core::kPi;  // (-pi, pi] as the logs
-    Vector3 noise(random.normal(), random.normal(), random.normal());
-    log.nu[k] = truth.measurement[k] + noise.cwiseProduct(o.noise_std);
+    log.nu[k] = nav.nu;
+    simulator.step(log.demand[k], sim::StingerCommand::kNone);
   }
   return log;
 }
+
+Log simulate_log(const model::VesselParams& vessel, const Log& schedule, const EffectSet& effects,
+                 const GeneratorOptions& options, std::uint64_t seed) {
+  return simulate_log(vessel, schedule, hidden_effects_params(effects, options), seed);
+}
+
+EffectSet simulated_truth(const sim::SimParams& params) { return effects_from_sim(params); }
 
 void draw_effect(EffectSet& e, EffectKind kind, core::RandomStream& random) {
   switch (kind) {
@@ -106,11 +101,14 @@ void draw_effect(EffectSet& e, EffectKind kind, core::RandomStream& random) {
       const double direction = random.uniform(0.0, 2.0 * core::kPi);
       e.current_north_ms = speed * std::cos(direction);
       e.current_east_ms = speed * std::sin(direction);
+      // The navigation measures over ground (INS) or through the water (a log speed).
+      e.current_measured_relative = random.uniform() < 0.3;
       break;
     }
     case EffectKind::kStingerAsymmetry:
       e.yaw_moment_per_neg_surge = magnitude(random, 0.5, 3.0);
-      e.asymmetry_when_raised = false;
+      // Submerged only (fig. 2.8/2.9), or in both states (a skewed jet allocation).
+      e.asymmetry_when_raised = random.uniform() < 0.3;
       break;
     case EffectKind::kInertiaMismatch:
       e.iz_scale = random.uniform() < 0.5 ? random.uniform(0.5, 0.8) : random.uniform(1.25, 2.0);
@@ -121,8 +119,11 @@ void draw_effect(EffectSet& e, EffectKind kind, core::RandomStream& random) {
                                 magnitude(random, 0.002, 0.01));
       break;
     case EffectKind::kWaves:
-      // Around table 3.2 (K_w 1000, lambda 0.1, omega_n 1.4), not at it.
-      e.wave_gain = random.uniform(300.0, 1200.0);
+      // Around table 3.2 (K_w 1000, lambda 0.1, omega_n 1.4), not at it; each DOF its own
+      // gain (the thesis uses one value for all three).
+      e.wave_gain_north = random.uniform(300.0, 1200.0);
+      e.wave_gain_east = random.uniform(300.0, 1200.0);
+      e.wave_gain_yaw = random.uniform(300.0, 1200.0);
       e.wave_natural_frequency = random.uniform(1.0, 2.0);
       e.wave_damping = random.uniform(0.06, 0.2);
       break;

@@ -1,5 +1,7 @@
 #include "simgap/identify.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -15,6 +17,62 @@ bool contains(const std::vector<EffectKind>& kinds, EffectKind kind) {
 
 // Starting grids for the candidates whose chi-square is not close to quadratic from the
 // neutral value (a delay or lag shifts every transient; inertia scales them).
+// Eq. 3.7: the wave force is a NED force rotated into BODY. The BODY u, v residual rotated
+// back with the logged heading is the NED velocity disturbance (M is m in surge and sway, so
+// the rotation commutes with the hull's inertia; C(nu) is the rotating frame's share), whose
+// spectrum is the force's, without the spreading by the USV's own turning; the white noise
+// keeps its statistics (table 3.1: the same sigma in u and v).
+Vector3 surge_sway_to_ned(const Vector3& body, double psi) {
+  const double c = std::cos(psi);
+  const double s = std::sin(psi);
+  return Vector3(c * body.x() - s * body.y(), s * body.x() + c * body.y(), body.z());
+}
+
+// Zero-phase band-pass (a resonator biquad run forward and backward) around omega [rad/s].
+void band_pass(std::vector<double>& x, double omega, double period_s) {
+  const double w0 = omega * period_s;
+  const double alpha = std::sin(w0) / (2.0 * 1.5);  // Q = 1.5: passes the wave peak
+  const double a0 = 1.0 + alpha;
+  const double b0 = alpha / a0, b2 = -alpha / a0;
+  const double a1 = -2.0 * std::cos(w0) / a0, a2 = (1.0 - alpha) / a0;
+  auto pass = [&](auto begin, auto end) {
+    double x1 = 0.0, x2 = 0.0, y1 = 0.0, y2 = 0.0;
+    for (auto it = begin; it != end; ++it) {
+      const double y = b0 * *it + b2 * x2 - a1 * y1 - a2 * y2;
+      x2 = x1;
+      x1 = *it;
+      y2 = y1;
+      y1 = y;
+      *it = y;
+    }
+  };
+  pass(x.begin(), x.end());
+  pass(x.rbegin(), x.rend());
+}
+
+// The yaw wave turns the hull under its own velocity. The anchored replay's velocities do not
+// turn with it, so the u, v residual also carries what C(nu) of eq. 2.1 makes of the wave's
+// heading oscillation psi_w: linearised, u' = v r and v' = -u r give (v psi_w, -u psi_w).
+// psi_w is the yaw residual in the wave band, integrated (band-passed again to remove the
+// integration's drift); this removes that share from u, v (residual i is log sample i + 1).
+void remove_yaw_wave_coupling(std::vector<Vector3>& residual, const Log& log, double omega) {
+  if (residual.empty() || omega <= 0.0) return;
+  std::vector<double> psi(residual.size());
+  for (std::size_t i = 0; i < residual.size(); ++i) psi[i] = residual[i].z();
+  band_pass(psi, omega, log.period_s);
+  double integral = 0.0;
+  for (double& value : psi) {
+    integral += log.period_s * value;
+    value = integral;
+  }
+  band_pass(psi, omega, log.period_s);
+  for (std::size_t i = 0; i < residual.size(); ++i) {
+    const Vector3& nu = log.nu[i + 1];
+    residual[i].x() -= nu.y() * psi[i];
+    residual[i].y() += nu.x() * psi[i];
+  }
+}
+
 std::vector<std::vector<double>> start_grid(EffectKind kind) {
   std::vector<std::vector<double>> grid;
   switch (kind) {
@@ -58,6 +116,8 @@ Identifier::Identifier(const ReplayEngine& engine, const IdentifyOptions& option
   }
   residual_count_ = 3 * static_cast<std::size_t>(std::count(all_.begin(), all_.end(), 1));
   holdout_count_ = static_cast<std::size_t>(std::count(holdout_.begin(), holdout_.end(), 1));
+  // Residual sample i is log sample i + 1; the period after it is in that sample's state.
+  for (std::size_t k = 1; k < n; ++k) wave_modes_.push_back(log.stinger[k] ? 1 : 0);
 }
 
 void Identifier::residuals(const EffectSet& effects, const std::vector<char>& mask,
@@ -73,12 +133,17 @@ void Identifier::residuals(const EffectSet& effects, const std::vector<char>& ma
     // Innovations of the wave-plus-noise filter over the whole series, then the mask.
     thread_local std::array<std::vector<double>, 3> series;
     thread_local std::array<std::vector<double>, 3> white;
-    for (int j = 0; j < 3; ++j) {
-      series[j].resize(log.size() - 1);
-      for (std::size_t k = 1; k < log.size(); ++k)
-        series[j][k - 1] = log.nu[k][j] - result.measurement[k][j];
-      wave_filters_[static_cast<std::size_t>(j)].whiten(series[j], white[j]);
+    thread_local std::vector<Vector3> residual;
+    residual.resize(log.size() - 1);
+    for (std::size_t k = 1; k < log.size(); ++k)
+      residual[k - 1] = log.nu[k] - result.measurement[k];
+    remove_yaw_wave_coupling(residual, log, wave_frequency_rad_s_);
+    for (auto& s : series) s.resize(log.size() - 1);
+    for (std::size_t k = 1; k < log.size(); ++k) {
+      const Vector3 e = surge_sway_to_ned(residual[k - 1], log.eta[k].z());
+      for (std::size_t j = 0; j < 3; ++j) series[j][k - 1] = e[static_cast<int>(j)];
     }
+    for (std::size_t j = 0; j < 3; ++j) wave_filters_[j].whiten(series[j], white[j]);
     for (std::size_t k = 1; k < log.size(); ++k) {
       if (!mask[k]) continue;
       for (int j = 0; j < 3; ++j) out.push_back(white[j][k - 1]);
@@ -96,27 +161,26 @@ void Identifier::residuals(const EffectSet& effects, const std::vector<char>& ma
 }
 
 WaveChannel Identifier::wave_channel(int j, double omega, double lambda, double gain) const {
-  // Hull inertia and low-speed time constant per state, weighted by the time spent in each
-  // Stinger state (the drift responds through them).
-  const Log& log = engine_.log();
-  const double submerged =
-      static_cast<double>(std::count(log.stinger.begin(), log.stinger.end(), 1)) /
-      static_cast<double>(std::max<std::size_t>(1, log.size()));
-  // The hull as currently fitted (an inertia mismatch changes the masses the waves act on).
+  // The hull as currently fitted (an inertia mismatch changes the masses the waves act on),
+  // raised (table 2.3) and submerged (table 2.2): inertia and low-speed time constant M / D.
   const model::VesselParams hull = apply_to_vessel(engine_.vessel(), wave_hull_effects_);
-  const auto& r = hull.raised;
-  const auto& s = hull.submerged;
-  auto mix = [submerged](double a, double b) { return (1.0 - submerged) * a + submerged * b; };
-  const double inertia[3] = {mix(r.m, s.m), mix(r.m, s.m), mix(r.I_z, s.I_z)};
-  const double damping[3] = {-mix(r.X_u, s.X_u), -mix(r.Y_v, s.Y_v), -mix(r.N_r, s.N_r)};
   WaveChannel channel;
   channel.natural_frequency_rad_s = omega;
   channel.damping = lambda;
-  channel.velocity_gain = gain;
+  channel.force_gain = gain * std::sqrt(kWaveWhiteIntensity_s);
   channel.drift_intensity = options_.wave_drift_intensity[j];
-  channel.inertia = inertia[j];
-  channel.time_constant_s = inertia[j] / std::max(damping[j], 1e-6);
-  channel.noise_std = options_.noise_std[j];
+  // North and east: the rotated u, v noise (table 3.1 gives them the same sigma).
+  channel.noise_std = j == 2 ? options_.noise_std.z()
+                             : std::sqrt(0.5 * (options_.noise_std.x() * options_.noise_std.x() +
+                                                options_.noise_std.y() * options_.noise_std.y()));
+  const model::HydroParams* models[2] = {&hull.raised, &hull.submerged};
+  for (std::size_t m = 0; m < 2; ++m) {
+    const model::HydroParams& h = *models[m];
+    const double inertia[3] = {h.m, h.m, h.I_z};
+    const double damping[3] = {-h.X_u, -h.Y_v, -h.N_r};
+    channel.inertia[m] = inertia[j];
+    channel.time_constant_s[m] = inertia[j] / std::max(damping[j], 1e-6);
+  }
   return channel;
 }
 
@@ -125,53 +189,35 @@ void Identifier::use_wave_model(const WaveDetection* waves) {
   if (!wave_model_) return;
   const Log& log = engine_.log();
   for (int j = 0; j < 3; ++j) {
-    wave_filters_[static_cast<std::size_t>(j)] = WaveInnovationFilter(
-        wave_channel(j, waves->natural_frequency_rad_s, waves->damping, waves->velocity_gain[j]),
-        log.period_s, log.size() - 1);
+    const double gain = waves->gain[j];
+    wave_filters_[static_cast<std::size_t>(j)] =
+        WaveInnovationFilter(wave_channel(j, waves->natural_frequency_rad_s, waves->damping, gain),
+                             log.period_s, wave_modes_);
   }
 }
 
 void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& residual) const {
-  // Maximum likelihood on a grid around the periodogram's estimate: the innovations'
-  // -2 ln L = sum nu^2 / S + sum ln S per state; omega and lambda shared, G per state.
+  // Maximum likelihood of eq. 3.5-3.7 on the residual (north, east, yaw): the innovations of
+  // the wave-plus-drift-plus-noise filter give -2 ln L = sum nu^2 / S + sum ln S per channel
+  // (up to a constant). Parameters x = ln [omega_n, lambda, K_north, K_east, K_yaw]: omega_n
+  // and lambda shared by the three DOF (table 3.2 form), K_w per DOF.
+  constexpr std::size_t kParams = 5;
+  using Params = std::array<double, kParams>;
   const Log& log = engine_.log();
   std::array<std::vector<double>, 3> series;
-  for (int j = 0; j < 3; ++j)
-    for (const auto& e : residual) series[static_cast<std::size_t>(j)].push_back(e[j]);
-  double best_total = 1e300;
-  WaveDetection best = waves;
+  for (std::size_t j = 0; j < 3; ++j)
+    for (const auto& e : residual) series[j].push_back(e[static_cast<int>(j)]);
   std::vector<double> white;
-  const double w0 = waves.natural_frequency_rad_s;
-  for (double omega : {w0 - 0.03, w0, w0 + 0.03}) {
-    for (double lambda : {0.03, 0.05, 0.07, 0.1, 0.14, 0.2, 0.3}) {
-      double total = 0.0;
-      Vector3 gains = Vector3::Zero();
-      for (int j = 0; j < 3; ++j) {
-        // The periodogram's gain scales with sqrt(lambda) for a given peak height.
-        const double g0 = waves.velocity_gain[j] * std::sqrt(lambda / waves.damping);
-        double best_j = 1e300;
-        for (double scale : {0.5, 0.75, 1.0, 1.4, 2.0}) {
-          const WaveInnovationFilter filter(wave_channel(j, omega, lambda, g0 * scale),
-                                            log.period_s, residual.size());
-          filter.whiten(series[static_cast<std::size_t>(j)], white);
-          const double value = sum_of_squares(white) + filter.log_det_ratio();
-          if (value < best_j) {
-            best_j = value;
-            gains[j] = g0 * scale;
-          }
-        }
-        total += best_j;
-      }
-      if (total < best_total) {
-        best_total = total;
-        best.natural_frequency_rad_s = omega;
-        best.damping = lambda;
-        best.velocity_gain = gains;
-      }
-    }
-  }
-  // Refinement: golden-section searches, per-state gains inside each (omega, lambda)
-  // evaluation, then lambda and omega in turn (the grid is coarse).
+  auto channel_cost = [&](std::size_t j, const Params& x) {
+    const WaveInnovationFilter filter(
+        wave_channel(static_cast<int>(j), std::exp(x[0]), std::exp(x[1]), std::exp(x[2 + j])),
+        log.period_s, wave_modes_);
+    filter.whiten(series[j], white);
+    return sum_of_squares(white) + filter.log_det_ratio();
+  };
+  auto cost = [&](const Params& x) {
+    return channel_cost(0, x) + channel_cost(1, x) + channel_cost(2, x);
+  };
   auto golden = [](const std::function<double(double)>& f, double lo, double hi, int steps) {
     const double ratio = 0.6180339887498949;
     double a = lo, b = hi;
@@ -194,36 +240,88 @@ void Identifier::refine_waves(WaveDetection& waves, const std::vector<Vector3>& 
     }
     return fc < fd ? c : d;
   };
-  auto profile = [&](double omega, double lambda, Vector3& gains) {
-    double total = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      auto cost = [&](double log_gain) {
-        const WaveInnovationFilter filter(wave_channel(j, omega, lambda, std::exp(log_gain)),
-                                          log.period_s, residual.size());
-        filter.whiten(series[static_cast<std::size_t>(j)], white);
-        return sum_of_squares(white) + filter.log_det_ratio();
-      };
-      const double centre =
-          std::log(std::max(best.velocity_gain[j], 1e-9) * std::sqrt(lambda / best.damping));
-      const double g = golden(cost, centre - 0.4, centre + 0.4, 10);
-      gains[j] = std::exp(g);
-      total += cost(g);
-    }
-    return total;
+  // Start: K_w from the periodogram's velocity gains, through the mean 1 / M^2 over the
+  // Stinger states of the log (the variance the periodogram saw).
+  const model::VesselParams hull = apply_to_vessel(engine_.vessel(), wave_hull_effects_);
+  const double submerged =
+      static_cast<double>(std::count(wave_modes_.begin(), wave_modes_.end(), 1)) /
+      static_cast<double>(std::max<std::size_t>(1, wave_modes_.size()));
+  auto start_gain = [&](double g, double raised_inertia, double submerged_inertia) {
+    const double inverse_square = (1.0 - submerged) / (raised_inertia * raised_inertia) +
+                                  submerged / (submerged_inertia * submerged_inertia);
+    return std::log(std::max(g, 1e-9) / std::sqrt(inverse_square * kWaveWhiteIntensity_s));
   };
-  for (int pass = 0; pass < 2; ++pass) {
-    Vector3 gains;
-    const double omega = best.natural_frequency_rad_s;
-    const double log_lambda = golden([&](double l) { return profile(omega, std::exp(l), gains); },
-                                     std::log(best.damping) - 0.5, std::log(best.damping) + 0.5, 8);
-    best.damping = std::exp(log_lambda);
-    const double omega_best = golden([&](double w) { return profile(w, best.damping, gains); },
-                                     omega - 0.03, omega + 0.03, 6);
-    best.natural_frequency_rad_s = omega_best;
-    profile(best.natural_frequency_rad_s, best.damping, gains);
-    best.velocity_gain = gains;
+  Params x{std::log(waves.natural_frequency_rad_s), std::log(waves.damping),
+           start_gain(waves.velocity_gain.x(), hull.raised.m, hull.submerged.m),
+           start_gain(waves.velocity_gain.y(), hull.raised.m, hull.submerged.m),
+           start_gain(waves.velocity_gain.z(), hull.raised.I_z, hull.submerged.I_z)};
+  // Coarse look over lambda (the periodogram's width is rough); for a given peak height the
+  // gain scales with sqrt(lambda).
+  {
+    double best = 1e300;
+    Params best_x = x;
+    for (double lambda : {0.03, 0.05, 0.07, 0.1, 0.14, 0.2, 0.3}) {
+      Params trial = x;
+      trial[1] = std::log(lambda);
+      for (std::size_t j = 2; j < kParams; ++j) trial[j] += 0.5 * (trial[1] - x[1]);
+      const double value = cost(trial);
+      if (value < best) {
+        best = value;
+        best_x = trial;
+      }
+    }
+    x = best_x;
   }
-  waves = best;
+  // Cyclic golden-section searches in log space, with shrinking brackets; a gain only moves
+  // its own channel's cost.
+  const double brackets[3][2] = {{0.03, 0.5}, {0.015, 0.15}, {0.006, 0.05}};
+  for (const auto& bracket : brackets) {
+    for (std::size_t i = 0; i < kParams; ++i) {
+      auto along = [&](double value) {
+        Params trial = x;
+        trial[i] = value;
+        return i >= 2 ? channel_cost(i - 2, trial) : cost(trial);
+      };
+      const double width = i == 0 ? bracket[0] : bracket[1];
+      x[i] = golden(along, x[i] - width, x[i] + width, 10);
+    }
+  }
+  // Standard deviations from the curvature: cov(x) = 2 H^-1, H the Hessian of -2 ln L.
+  const double h[kParams] = {0.002, 0.02, 0.02, 0.02, 0.02};
+  Eigen::Matrix<double, 5, 5> hessian = Eigen::Matrix<double, 5, 5>::Zero();
+  const double centre = cost(x);
+  for (std::size_t i = 0; i < kParams; ++i) {
+    for (std::size_t k = i; k < kParams; ++k) {
+      auto at = [&](double di, double dk) {
+        Params trial = x;
+        trial[i] += di;
+        trial[k] += dk;
+        return cost(trial);
+      };
+      // Gains of different channels do not interact.
+      if (i >= 2 && k >= 2 && i != k) continue;
+      double value = 0.0;
+      if (i == k) {
+        value = (at(h[i], 0.0) - 2.0 * centre + at(-h[i], 0.0)) / (h[i] * h[i]);
+      } else {
+        value = (at(h[i], h[k]) - at(h[i], -h[k]) - at(-h[i], h[k]) + at(-h[i], -h[k])) /
+                (4.0 * h[i] * h[k]);
+      }
+      hessian(static_cast<int>(i), static_cast<int>(k)) = value;
+      hessian(static_cast<int>(k), static_cast<int>(i)) = value;
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(hessian);
+  Eigen::Matrix<double, 5, 5> covariance = Eigen::Matrix<double, 5, 5>::Zero();
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive())
+    covariance = 2.0 * ldlt.solve(Eigen::Matrix<double, 5, 5>::Identity());
+  for (std::size_t i = 0; i < kParams; ++i) {
+    const double variance = covariance(static_cast<int>(i), static_cast<int>(i));
+    waves.log_std[i] = variance > 0.0 ? std::sqrt(variance) : 1.0;  // flat: a wide interval
+  }
+  waves.natural_frequency_rad_s = std::exp(x[0]);
+  waves.damping = std::exp(x[1]);
+  waves.gain = Vector3(std::exp(x[2]), std::exp(x[3]), std::exp(x[4]));
 }
 
 namespace {
@@ -348,9 +446,21 @@ Identification Identifier::run() {
   double wave_log_det = 0.0;  // sum of ln(S / sigma^2) over the residuals, wave model
   auto detect = [&](const EffectSet& effects) {
     wave_hull_effects_ = effects;
-    const std::vector<Vector3> residual = anchored_residual(engine_, effects, options_.step_s);
+    const std::vector<Vector3> body = anchored_residual(engine_, effects, options_.step_s);
+    std::vector<Vector3> residual = body;
+    for (std::size_t i = 0; i < residual.size(); ++i)
+      residual[i] = surge_sway_to_ned(residual[i], engine_.log().eta[i + 1].z());
     out.waves = detect_waves(residual, options_.noise_std, engine_.log().period_s);
-    if (out.waves.detected && options_.detect_waves) refine_waves(out.waves, residual);
+    if (out.waves.detected && options_.detect_waves) {
+      // Once the peak is known, the yaw wave's share of u, v is taken out before the fit.
+      wave_frequency_rad_s_ = out.waves.natural_frequency_rad_s;
+      residual = body;
+      remove_yaw_wave_coupling(residual, engine_.log(), wave_frequency_rad_s_);
+      for (std::size_t i = 0; i < residual.size(); ++i)
+        residual[i] = surge_sway_to_ned(residual[i], engine_.log().eta[i + 1].z());
+      refine_waves(out.waves, residual);
+      wave_frequency_rad_s_ = out.waves.natural_frequency_rad_s;
+    }
     use_wave_model(options_.detect_waves ? &out.waves : nullptr);
     wave_log_det = 0.0;
     if (wave_model_) {
@@ -584,25 +694,24 @@ Identification Identifier::run() {
     FoundEffect found;
     found.kind = EffectKind::kWaves;
     const WaveDetection& w = out.waves;
-    const double mass = engine_.vessel().raised.m * current.m_scale;
-    const double gain = 0.5 * (wave_force_gain(w.velocity_gain.x(), mass) +
-                               wave_force_gain(w.velocity_gain.y(), mass));
-    out.fitted.wave_gain = gain;
+    out.fitted.wave_gain_north = w.gain.x();
+    out.fitted.wave_gain_east = w.gain.y();
+    out.fitted.wave_gain_yaw = w.gain.z();
     out.fitted.wave_natural_frequency = w.natural_frequency_rad_s;
     out.fitted.wave_damping = w.damping;
-    // Intervals: the frequency to the periodogram's resolution and half the peak's half-width,
-    // the gain and damping from the spread of the per-state estimates (rough).
-    const double spread = std::abs(wave_force_gain(w.velocity_gain.x(), mass) -
-                                   wave_force_gain(w.velocity_gain.y(), mass));
-    found.params.names = {"gain", "natural_frequency_rad_s", "damping"};
-    found.params.values = {gain, w.natural_frequency_rad_s, w.damping};
-    const double half_width = w.damping * w.natural_frequency_rad_s;
-    found.params.ci_low = {std::max(0.0, gain - 2.0 * spread),
-                           w.natural_frequency_rad_s - half_width, 0.5 * w.damping};
-    found.params.ci_high = {gain + 2.0 * spread, w.natural_frequency_rad_s + half_width,
-                            2.0 * w.damping};
+    // 95 % intervals from the likelihood's curvature, in log space (positive parameters).
+    found.params.names = {"gain_north", "gain_east", "gain_yaw", "natural_frequency_rad_s",
+                          "damping"};
+    found.params.values = {w.gain.x(), w.gain.y(), w.gain.z(), w.natural_frequency_rad_s,
+                           w.damping};
+    const std::array<double, 5> log_std{w.log_std[2], w.log_std[3], w.log_std[4], w.log_std[0],
+                                        w.log_std[1]};
+    for (std::size_t i = 0; i < 5; ++i) {
+      found.params.ci_low.push_back(found.params.values[i] * std::exp(-1.959964 * log_std[i]));
+      found.params.ci_high.push_back(found.params.values[i] * std::exp(1.959964 * log_std[i]));
+    }
     found.delta_bic = white - (out.chi2_fitted + wave_log_det) -
-                      3.0 * std::log(static_cast<double>(residual_count_));
+                      5.0 * std::log(static_cast<double>(residual_count_));
     out.effects.push_back(found);
     (void)chi2_white;
   }

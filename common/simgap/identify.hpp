@@ -126,6 +126,9 @@ class Identifier {
   bool wave_model_ = false;
   EffectSet wave_hull_effects_;  // effects whose hull the wave model uses
   std::array<WaveInnovationFilter, 3> wave_filters_;
+  std::vector<char> wave_modes_;
+  double wave_frequency_rad_s_ = 0.0;  // the wave band of the yaw-coupling correction  // Stinger
+                                       // state over the period after each residual sample
 };
 
 }  // namespace usv::simgap

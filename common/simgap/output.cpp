@@ -1,5 +1,6 @@
 #include "simgap/output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,61 +10,6 @@
 #include "core/angles.hpp"
 
 namespace usv::simgap {
-
-void declare(config::Schema& s, EffectsFileParams& p) {
-  s.group(
-      "integration", "time steps and integrator (the simulator's group)", [&](config::Schema& g) {
-        g.number("io_period_s", p.io_period_s, 0.1, {0.01, 1.0}, "s", "demand/measurement period");
-        g.number("internal_step_s", p.internal_step_s, 0.01, {1e-4, 0.1}, "s", "physics step");
-        g.text("integrator", p.integrator, "euler", {"euler", "rk4"},
-               "integration scheme of the physics step");
-      });
-  s.group("actuator_delay", "thesis 3.1.2: demands take effect later", [&](config::Schema& g) {
-    g.flag("enabled", p.delay_enabled, false, "switch the effect on");
-    g.number("delay_s", p.delay_s, 0.0, {0.0, 5.0}, "s", "delay from sent to in effect");
-  });
-  s.group("actuator_lag", "first-order jet response to demands", [&](config::Schema& g) {
-    g.flag("enabled", p.lag_enabled, false, "switch the effect on");
-    g.number("time_constant_s", p.lag_time_constant_s, 0.0, {0.0, 20.0}, "s",
-             "first-order time constant from demand to active demand");
-  });
-  s.group("world_force", "eq. 3.8: constant force in NED", [&](config::Schema& g) {
-    g.flag("enabled", p.world_force_enabled, false, "switch the effect on");
-    g.number("force_N", p.force_N, 0.0, {0.0, 1e5}, "N", "magnitude F");
-    g.number("direction_deg", p.force_direction_deg, 0.0, {-360.0, 360.0}, "deg",
-             "direction it pushes toward, clockwise from north");
-  });
-  s.group("current", "water velocity; C and D act on the relative velocity",
-          [&](config::Schema& g) {
-            g.flag("enabled", p.current_enabled, false, "switch the effect on");
-            g.number("speed_ms", p.current_speed_ms, 0.0, {0.0, 10.0}, "m/s", "water speed");
-            g.number("direction_deg", p.current_direction_deg, 0.0, {-360.0, 360.0}, "deg",
-                     "direction it flows toward, clockwise from north");
-            g.flag("measured_relative", p.current_measured_relative, false,
-                   "the logged velocities are through the water, not over ground");
-          });
-  s.group("velocity_bias", "constant bias of the measured BODY velocities", [&](config::Schema& g) {
-    g.flag("enabled", p.bias_enabled, false, "switch the effect on");
-    g.number("u", p.bias_u, 0.0, {-5.0, 5.0}, "m/s", "surge velocity bias");
-    g.number("v", p.bias_v, 0.0, {-5.0, 5.0}, "m/s", "sway velocity bias");
-    g.number("r", p.bias_r, 0.0, {-1.0, 1.0}, "rad/s", "yaw rate bias");
-  });
-  s.group("measurement_noise", "eq. 3.4, table 3.1", [&](config::Schema& g) {
-    g.flag("enabled", p.noise_enabled, true, "switch the effect on");
-    g.numbers("white_std", p.white_std, {0.01, 0.01, 0.002}, 3, {0.0, 10.0}, "m/s, m/s, rad/s",
-              "sigma_w per velocity");
-    g.numbers("bias_std", p.bias_std, {0.0, 0.0, 0.0}, 3, {0.0, 10.0}, "per sqrt(s)",
-              "sigma_b per velocity");
-  });
-  s.group("waves", "eq. 3.5-3.7, table 3.2", [&](config::Schema& g) {
-    g.flag("enabled", p.waves_enabled, false, "switch the effect on");
-    g.numbers("gain", p.wave_gain, {1000.0, 1000.0, 1000.0}, 3, {0.0, 1e6}, "N, N, N m",
-              "K_w per DOF (unit-variance w_1 at a 0.1 s step)");
-    g.numbers("damping", p.wave_damping, {0.1, 0.1, 0.1}, 3, {0.0, 10.0}, "-", "lambda per DOF");
-    g.numbers("natural_frequency", p.wave_natural_frequency, {1.4, 1.4, 1.4}, 3, {0.0, 100.0},
-              "rad/s", "omega_n per DOF");
-  });
-}
 
 namespace {
 constexpr double kIoPeriod_s = 0.1;  // the logs' and the simulator's io period (10 Hz)
@@ -86,8 +32,10 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
     // The simulator's queue (section 3.1.2, 3 x (N+1)) puts a demand in effect N+1 io ticks
     // after it was sent, N = delay_s / io period: the file holds the delay in effect minus
     // one period, so that the simulator reproduces the log (loading adds the period back).
-    y << "actuator_delay:\n  enabled: true\n  delay_s: " << number(e.delay_s - kIoPeriod_s)
-      << "  # in effect after " << number(e.delay_s) << " s (N+1 ticks of the queue)\n";
+    // A delay below one io period cannot be held by the queue: it is written as the shortest.
+    y << "actuator_delay:\n  enabled: true\n  delay_s: "
+      << number(std::max(0.0, e.delay_s - kIoPeriod_s)) << "  # in effect after "
+      << number(e.delay_s) << " s (N+1 ticks of the queue)\n";
   }
   if (e.lag_time_constant_s > 0.0)
     y << "actuator_lag:\n  enabled: true\n  time_constant_s: " << number(e.lag_time_constant_s)
@@ -105,16 +53,28 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
       << "\n";
     if (e.current_measured_relative) y << "  measured_relative: true\n";
   }
+  if (e.yaw_moment_per_neg_surge != 0.0) {
+    y << "stinger_asymmetry:\n  enabled: true\n  yaw_moment_per_neg_surge: "
+      << number(e.yaw_moment_per_neg_surge) << "\n";
+    if (e.asymmetry_when_raised) y << "  when_raised: true\n";
+  }
+  if (e.iz_scale != 1.0 || e.m_scale != 1.0) {
+    y << "inertia_mismatch:\n  enabled: true\n  iz_scale: " << number(e.iz_scale)
+      << "\n  m_scale: " << number(e.m_scale) << "\n";
+  }
   if (e.velocity_bias.norm() > 0.0) {
     y << "velocity_bias:\n  enabled: true\n  u: " << number(e.velocity_bias.x())
       << "\n  v: " << number(e.velocity_bias.y()) << "\n  r: " << number(e.velocity_bias.z())
       << "\n";
   }
-  if (e.wave_gain > 0.0) {
-    const std::string g = number(e.wave_gain);
+  if (e.wave_gain_north > 0.0 || e.wave_gain_east > 0.0 || e.wave_gain_yaw > 0.0) {
+    // Eq. 3.5 per NED DOF: K_w each; lambda and omega_n shared (table 3.2 form).
+    const std::string gn = number(e.wave_gain_north);
+    const std::string ge = number(e.wave_gain_east);
+    const std::string gy = number(e.wave_gain_yaw);
     const std::string l = number(e.wave_damping);
     const std::string w = number(e.wave_natural_frequency);
-    y << "waves:\n  enabled: true\n  gain: [" << g << ", " << g << ", " << g << "]\n  damping: ["
+    y << "waves:\n  enabled: true\n  gain: [" << gn << ", " << ge << ", " << gy << "]\n  damping: ["
       << l << ", " << l << ", " << l << "]\n  natural_frequency: [" << w << ", " << w << ", " << w
       << "]\n";
   }
@@ -123,32 +83,56 @@ std::string effects_yaml(const EffectSet& e, const Vector3& noise_std) {
   return y.str();
 }
 
-EffectSet effects_from_file(const EffectsFileParams& p) {
+sim::SimParams simulator_params(const EffectSet& effects, const Vector3& noise_std) {
+  sim::SimParams params;
+  config::Schema schema;
+  sim::declare(schema, params);
+  config::load_text(effects_yaml(effects, noise_std), "effects_yaml", schema);
+  sim::validate(params);
+  return params;
+}
+
+EffectSet effects_from_sim(const sim::SimParams& p) {
   EffectSet e;
-  if (p.delay_enabled) e.delay_s = p.delay_s + p.io_period_s;  // N+1 ticks (see above)
-  if (p.lag_enabled) e.lag_time_constant_s = p.lag_time_constant_s;
-  if (p.world_force_enabled) {
-    const double a = core::deg2rad(p.force_direction_deg);
-    e.world_force_north_N = p.force_N * std::cos(a);
-    e.world_force_east_N = p.force_N * std::sin(a);
+  if (p.actuator_delay.enabled) {
+    // The queue of section 3.1.2 puts a demand in effect N+1 io ticks after it was sent.
+    const long ticks = std::lround(p.actuator_delay.delay_s / p.io_period_s);
+    e.delay_s = static_cast<double>(ticks + 1) * p.io_period_s;
   }
-  if (p.current_enabled) {
-    const double a = core::deg2rad(p.current_direction_deg);
-    e.current_north_ms = p.current_speed_ms * std::cos(a);
-    e.current_east_ms = p.current_speed_ms * std::sin(a);
-    e.current_measured_relative = p.current_measured_relative;
+  if (p.actuator_lag.enabled) e.lag_time_constant_s = p.actuator_lag.time_constant_s;
+  if (p.world_force.enabled) {
+    const double a = core::deg2rad(p.world_force.direction_deg);
+    e.world_force_north_N = p.world_force.force_N * std::cos(a);
+    e.world_force_east_N = p.world_force.force_N * std::sin(a);
   }
-  if (p.bias_enabled) e.velocity_bias = Vector3(p.bias_u, p.bias_v, p.bias_r);
-  if (p.waves_enabled) {
-    e.wave_gain = p.wave_gain[0];
-    e.wave_damping = p.wave_damping[0];
-    e.wave_natural_frequency = p.wave_natural_frequency[0];
+  if (p.current.enabled) {
+    const double a = core::deg2rad(p.current.direction_deg);
+    e.current_north_ms = p.current.speed_ms * std::cos(a);
+    e.current_east_ms = p.current.speed_ms * std::sin(a);
+    e.current_measured_relative = p.current.measured_relative;
+  }
+  if (p.stinger_asymmetry.enabled) {
+    e.yaw_moment_per_neg_surge = p.stinger_asymmetry.yaw_moment_per_neg_surge;
+    e.asymmetry_when_raised = p.stinger_asymmetry.when_raised;
+  }
+  if (p.inertia_mismatch.enabled) {
+    e.iz_scale = p.inertia_mismatch.iz_scale;
+    e.m_scale = p.inertia_mismatch.m_scale;
+  }
+  if (p.velocity_bias.enabled)
+    e.velocity_bias = Vector3(p.velocity_bias.u_ms, p.velocity_bias.v_ms, p.velocity_bias.r_rads);
+  if (p.waves.enabled) {
+    e.wave_gain_north = p.waves.gain[0];
+    e.wave_gain_east = p.waves.gain[1];
+    e.wave_gain_yaw = p.waves.gain[2];
+    e.wave_damping = p.waves.damping[0];
+    e.wave_natural_frequency = p.waves.natural_frequency[0];
   }
   return e;
 }
 
 EffectSet load_effects_file(const std::string& path) {
-  return effects_from_file(config::load_params<EffectsFileParams>(path));
+  return effects_from_sim(sim::load_sim_params(path));
 }
 
 std::string vessel_yaml(const model::VesselParams& vessel, const std::string& header_comment) {

@@ -114,44 +114,52 @@ WaveDetection detect_waves(const std::vector<Vector3>& residual, const Vector3& 
 }
 
 WaveInnovationFilter::WaveInnovationFilter(const WaveChannel& c, double period_s,
-                                           std::size_t samples) {
-  // x = [z1, z2, v_w, v_d, a]: the wave force K z2 with z1'' + 2 lambda w z1' + w^2 z1 = w_1
-  // (eq. 3.5: h(s) = K s / (...)), through the hull: v_w' = G z2 - v_w / tau (G = K / M);
-  // the drift: v_d' = a - v_d / tau, a' = w_2 / M (eq. 3.6). Measured: v_w + v_d + noise.
+                                           const std::vector<char>& submerged)
+    : mode_(submerged) {
+  // x = [z1, z2, v_w, v_d, d]: z1'' + 2 lambda w z1' + w^2 z1 = w_1 (eq. 3.5: the force is
+  // K z2, h(s) = K s / (...)), through the hull: v_w' = K z2 / M - v_w / tau; the drift force
+  // d' = w_2 (eq. 3.6) through the hull: v_d' = d / M - v_d / tau. Measured: v_w + v_d + noise.
   using Matrix5 = Eigen::Matrix<double, 5, 5>;
   using Vector5 = Eigen::Matrix<double, 5, 1>;
   const double w = c.natural_frequency_rad_s;
-  Matrix5 a = Matrix5::Zero();
-  a(0, 1) = 1.0;
-  a(1, 0) = -w * w;
-  a(1, 1) = -2.0 * c.damping * w;
-  a(2, 1) = c.velocity_gain;
-  a(2, 2) = -1.0 / c.time_constant_s;
-  a(3, 3) = -1.0 / c.time_constant_s;
-  a(3, 4) = 1.0;
-  Matrix5 qc = Matrix5::Zero();
-  qc(1, 1) = 1.0;
-  qc(4, 4) = c.drift_intensity / (c.inertia * c.inertia);
-  // Discretise on fine steps: Phi = (I + A h)^n, Q accumulated.
-  const int sub = 50;
-  const double h = period_s / sub;
-  const Matrix5 step = Matrix5::Identity() + a * h;
-  Matrix5 phi = Matrix5::Identity();
-  Matrix5 q = Matrix5::Zero();
-  for (int i = 0; i < sub; ++i) {
-    phi = step * phi;
-    q = step * q * step.transpose() + qc * h;
+  std::array<Matrix5, 2> phi;
+  std::array<Matrix5, 2> q;
+  for (std::size_t m = 0; m < 2; ++m) {
+    Matrix5 a = Matrix5::Zero();
+    a(0, 1) = 1.0;
+    a(1, 0) = -w * w;
+    a(1, 1) = -2.0 * c.damping * w;
+    a(2, 1) = c.force_gain / c.inertia[m];
+    a(2, 2) = -1.0 / c.time_constant_s[m];
+    a(3, 3) = -1.0 / c.time_constant_s[m];
+    a(3, 4) = 1.0 / c.inertia[m];
+    Matrix5 qc = Matrix5::Zero();
+    qc(1, 1) = 1.0;
+    qc(4, 4) = c.drift_intensity;
+    // Discretise on fine steps: Phi = (I + A h)^n, Q accumulated.
+    const int sub = 50;
+    const double h = period_s / sub;
+    const Matrix5 step = Matrix5::Identity() + a * h;
+    phi[m].setIdentity();
+    q[m].setZero();
+    for (int i = 0; i < sub; ++i) {
+      phi[m] = step * phi[m];
+      q[m] = step * q[m] * step.transpose() + qc * h;
+    }
+    for (int r = 0; r < 5; ++r)
+      for (int col = 0; col < 5; ++col)
+        phi_[m][static_cast<std::size_t>(r)][static_cast<std::size_t>(col)] = phi[m](r, col);
   }
-  for (int r = 0; r < 5; ++r)
-    for (int col = 0; col < 5; ++col) phi_[r][col] = phi(r, col);
-  // Initial covariance: the wave states stationary (discrete Lyapunov iteration), the drift
-  // zero (it starts at zero).
-  Matrix5 q_wave = q;
+  const std::size_t samples = mode_.size();
+  const std::size_t first = samples > 0 && mode_[0] ? 1 : 0;
+  // Initial covariance: the wave states stationary (discrete Lyapunov by doubling,
+  // P = sum_k Phi^k Q Phi^k^T in 2^25 terms) for the first Stinger state, the drift zero (it
+  // starts at zero).
+  Matrix5 q_wave = q[first];
   q_wave.block<2, 5>(3, 0).setZero();
   q_wave.block<5, 2>(0, 3).setZero();
-  // Doubling: P = sum_k Phi^k Q Phi^k^T, summed in 2^25 terms.
   Matrix5 p = q_wave;
-  Matrix5 power = phi;
+  Matrix5 power = phi[first];
   for (int i = 0; i < 25; ++i) {
     p += power * p * power.transpose();
     power = power * power;
@@ -162,23 +170,36 @@ WaveInnovationFilter::WaveInnovationFilter(const WaveChannel& c, double period_s
   inverse_std_.resize(samples);
   log_det_ratio_ = 0.0;
   double previous_s = 0.0;
-  std::size_t k = 0;
-  for (; k < samples; ++k) {
+  std::size_t since_switch = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const std::size_t m = mode_[k] ? 1 : 0;
+    if (k > 0 && mode_[k] != mode_[k - 1]) since_switch = 0;
     const double s = hvec.dot(p * hvec) + rv;
     const Vector5 kk = p * hvec / s;
     for (int i = 0; i < 5; ++i) gain_[k][static_cast<std::size_t>(i)] = kk(i);
     inverse_std_[k] = 1.0 / std::sqrt(s);
     log_det_ratio_ += std::log(s / rv);
-    const Matrix5 posterior = (Matrix5::Identity() - kk * hvec.transpose()) * p;
-    p = phi * posterior * phi.transpose() + q;
-    // Once the filter has reached its steady state, the remaining gains are the same.
-    if (k > 50 && std::abs(s - previous_s) < 1e-12 * s) break;
+    ++since_switch;
+    // Once the filter has settled in this Stinger state, the gains stay until it changes.
+    if (since_switch > 50 && std::abs(s - previous_s) < 1e-12 * s) {
+      std::size_t end = k + 1;
+      while (end < samples && mode_[end] == mode_[k]) ++end;
+      // The period after the last sample of the run leads into the next state: keep the
+      // recursion going from there (the prediction below uses this sample's state).
+      for (std::size_t rest = k + 1; rest + 1 < end; ++rest) {
+        gain_[rest] = gain_[k];
+        inverse_std_[rest] = inverse_std_[k];
+        log_det_ratio_ += std::log(s / rv);
+      }
+      if (end - 1 > k) {
+        k = end - 2;  // the loop's ++k lands on the run's last sample, computed in full
+        previous_s = s;
+        continue;
+      }
+    }
     previous_s = s;
-  }
-  for (std::size_t rest = k + 1; rest < samples; ++rest) {
-    gain_[rest] = gain_[k];
-    inverse_std_[rest] = inverse_std_[k];
-    log_det_ratio_ += std::log(1.0 / (inverse_std_[k] * inverse_std_[k]) / rv);
+    const Matrix5 posterior = (Matrix5::Identity() - kk * hvec.transpose()) * p;
+    p = phi[m] * posterior * phi[m].transpose() + q[m];
   }
 }
 
@@ -192,16 +213,17 @@ void WaveInnovationFilter::whiten(const std::vector<double>& residual,
     out[k] = innovation * inverse_std_[k];
     double post[5];
     for (int i = 0; i < 5; ++i) post[i] = x[i] + gain_[k][static_cast<std::size_t>(i)] * innovation;
-    for (int r = 0; r < 5; ++r) {
+    const auto& phi = phi_[mode_[k] ? 1 : 0];
+    for (std::size_t r = 0; r < 5; ++r) {
       double sum = 0.0;
-      for (int col = 0; col < 5; ++col) sum += phi_[r][col] * post[col];
+      for (std::size_t col = 0; col < 5; ++col) sum += phi[r][col] * post[col];
       x[r] = sum;
     }
   }
 }
 
 double wave_force_gain(double velocity_gain, double mass) {
-  return velocity_gain * mass / std::sqrt(0.1);
+  return velocity_gain * mass / std::sqrt(kWaveWhiteIntensity_s);
 }
 
 }  // namespace usv::simgap

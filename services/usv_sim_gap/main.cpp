@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
   args.epilog(
       "Candidates: actuator_delay, actuator_lag, world_force, current, stinger_asymmetry,\n"
       "inertia_mismatch, velocity_bias. Verdict: effects_found | no_missing_effect |\n"
-      "not_separable. Writes DIR/model_out.yaml (vessel file, with inertia and Stinger\n"
-      "asymmetry folded in) and DIR/effects_out.yaml (effects file).\n"
+      "not_separable. Writes DIR/effects_out.yaml (the simulator's effects file with every\n"
+      "effect found) and DIR/model_out.yaml (the vessel file it goes with).\n"
       "Exit codes: 0 done, 1 bad input (model, log, effects), 2 bad arguments.\n"
       "Example: usv-sim-gap --model config/vessel/odin_stinger.yaml --log day1.csv \\\n"
       "           --out gap_day1 --json gap_day1/verdict.json");
@@ -120,10 +120,13 @@ int main(int argc, char** argv) {
 
     const std::string model_out = (fs::path(out_dir) / "model_out.yaml").string();
     const std::string effects_out = (fs::path(out_dir) / "effects_out.yaml").string();
+    // The vessel the effects file goes with (the effects file holds every effect found, the
+    // inertia mismatch and Stinger asymmetry included, in the simulator's own groups).
     simgap::write_text(model_out,
-                       simgap::vessel_yaml(simgap::apply_to_vessel(vessel, identification.fitted),
-                                           "Vessel model updated by usv-sim-gap from " + log_path +
-                                               "\nverdict: " + identification.verdict));
+                       simgap::vessel_yaml(vessel,
+                                           "Vessel model for the effects in "
+                                           "effects_out.yaml, usv-sim-gap, " +
+                                               log_path + "\nverdict: " + identification.verdict));
     simgap::write_text(effects_out, simgap::effects_yaml(identification.fitted, noise_std));
 
     progress(quiet, 4, "re-running the model and effects as written");

@@ -205,6 +205,9 @@ std::string write_report(const std::string& out_dir, const ReportInputs& in) {
   if (id.waves.detected) {
     h << ": waves found at omega_n = " << fmt(id.waves.natural_frequency_rad_s, "%.2f")
       << " rad/s, lambda = " << fmt(id.waves.damping, "%.3f")
+      << ", K_w = " << fmt(id.waves.gain.x(), "%.0f") << " N north, "
+      << fmt(id.waves.gain.y(), "%.0f") << " N east, " << fmt(id.waves.gain.z(), "%.0f")
+      << " N m yaw, by maximum likelihood"
       << "; the deterministic candidates were judged on the innovations of the wave-plus-"
       << "noise Kalman filter (a random effect: the open-loop gap cannot shrink for it)";
   } else {

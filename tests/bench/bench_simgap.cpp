@@ -41,7 +41,7 @@ void BM_SimGap900sHiddenPair(benchmark::State& state) {
   EffectSet truth;
   draw_effect(truth, EffectKind::kWorldForce, random);
   draw_effect(truth, EffectKind::kActuatorLag, random);
-  analyse_log(state, simulate_log(vessel, schedule, truth, options, random));
+  analyse_log(state, simulate_log(vessel, schedule, truth, options, 7));
 }
 void BM_SimGap900sWavesAndDelay(benchmark::State& state) {
   const auto vessel = usv::model::load_vessel(kSource + "/config/vessel/odin_stinger.yaml");
@@ -51,7 +51,7 @@ void BM_SimGap900sWavesAndDelay(benchmark::State& state) {
   EffectSet truth;
   draw_effect(truth, EffectKind::kWaves, random);
   draw_effect(truth, EffectKind::kActuatorDelay, random);
-  analyse_log(state, simulate_log(vessel, schedule, truth, options, random));
+  analyse_log(state, simulate_log(vessel, schedule, truth, options, 7));
 }
 }  // namespace
 

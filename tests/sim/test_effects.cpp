@@ -448,3 +448,77 @@ TEST(Current, MeasuredThroughTheWaterReportsTheRelativeVelocity) {
   EXPECT_NEAR(sim.navigation().nu.norm(), 0.0, 1e-9);
   EXPECT_NEAR(sim.usv_nu().y(), 0.3, 1e-9);  // over ground it drifts east at 0.3 m/s
 }
+
+namespace {
+// Reversing straight (fig. 2.9: pure negative surge demands) for `ticks` io periods.
+Vector3 yaw_after_reversing(const SimParams& p, const usv::model::VesselParams& hull,
+                            usv::sim::StingerState stinger, int ticks) {
+  Simulator sim(hull, p, 1);
+  sim.reset(Vector3::Zero(), Vector3::Zero(), usv::core::Pose2D{-200.0, 0.0, 0.0});
+  sim.set_stinger(stinger);
+  for (int tick = 0; tick < ticks; ++tick)
+    sim.step(Vector3(-80.0, 0.0, 0.0), StingerCommand::kNone);
+  return sim.usv_eta();
+}
+}  // namespace
+
+TEST(StingerAsymmetry, ReversingWithTheStingerSubmergedTurnsToOneSide) {
+  SimParams p;
+  p.stinger_asymmetry.enabled = true;
+  p.stinger_asymmetry.yaw_moment_per_neg_surge = 5.0;  // N m per % reversing
+  const auto submerged = usv::sim::StingerState::kSubmerged;
+  const auto raised = usv::sim::StingerState::kRaised;
+  const double skewed = yaw_after_reversing(p, vessel(), submerged, 200).z();
+  const double straight = yaw_after_reversing(SimParams{}, vessel(), submerged, 200).z();
+  EXPECT_GT(skewed - straight, 0.05);  // a positive moment turns clockwise (positive yaw)
+  // Raised, the asymmetry is off unless flagged for both states.
+  EXPECT_EQ(yaw_after_reversing(p, vessel(), raised, 200),
+            yaw_after_reversing({}, vessel(), raised, 200));
+  p.stinger_asymmetry.when_raised = true;
+  EXPECT_GT(yaw_after_reversing(p, vessel(), raised, 200).z() -
+                yaw_after_reversing({}, vessel(), raised, 200).z(),
+            0.05);
+}
+
+TEST(StingerAsymmetry, IsTheK7NegTermOffByTheConfiguredMoment) {
+  // Section 2.3.1 / eq. 2.2: the extra moment c max(0, -x_d) is k7_neg -> k7_neg - c.
+  SimParams p;
+  p.stinger_asymmetry.enabled = true;
+  p.stinger_asymmetry.yaw_moment_per_neg_surge = 5.0;
+  usv::model::VesselParams changed = vessel();
+  changed.submerged.k7_neg -= 5.0;
+  const auto submerged = usv::sim::StingerState::kSubmerged;
+  const Vector3 a = yaw_after_reversing(p, vessel(), submerged, 300);
+  const Vector3 b = yaw_after_reversing(SimParams{}, changed, submerged, 300);
+  EXPECT_NEAR((a - b).norm(), 0.0, 1e-9);
+  // No effect while going forward.
+  EXPECT_EQ(usv::sim::stinger_asymmetry_force(p.stinger_asymmetry, Vector3(60.0, 0.0, 0.0), 1.0),
+            Vector3::Zero());
+  EXPECT_NEAR(
+      usv::sim::stinger_asymmetry_force(p.stinger_asymmetry, Vector3(-60.0, 0.0, 0.0), 0.5).z(),
+      0.5 * 5.0 * 60.0, 1e-12);
+}
+
+TEST(InertiaMismatch, DoubleYawInertiaHalvesTheFirstYawAcceleration) {
+  SimParams p;
+  p.inertia_mismatch.enabled = true;
+  p.inertia_mismatch.iz_scale = 2.0;
+  Simulator heavy(vessel(), p, 1);
+  Simulator nominal(vessel(), SimParams{}, 1);
+  for (Simulator* sim : {&heavy, &nominal}) {
+    sim->reset(Vector3::Zero(), Vector3::Zero(), usv::core::Pose2D{-200.0, 0.0, 0.0});
+    sim->step(Vector3(0.0, 0.0, 60.0), StingerCommand::kNone);
+  }
+  // From rest the yaw damping is still negligible after 0.1 s: r ~ N t / I_z.
+  EXPECT_NEAR(heavy.usv_nu().z() / nominal.usv_nu().z(), 0.5, 0.01);
+  // The mass scale slows the surge response the same way.
+  p.inertia_mismatch.iz_scale = 1.0;
+  p.inertia_mismatch.m_scale = 1.25;
+  Simulator massive(vessel(), p, 1);
+  Simulator light(vessel(), SimParams{}, 1);
+  for (Simulator* sim : {&massive, &light}) {
+    sim->reset(Vector3::Zero(), Vector3::Zero(), usv::core::Pose2D{-200.0, 0.0, 0.0});
+    sim->step(Vector3(60.0, 0.0, 0.0), StingerCommand::kNone);
+  }
+  EXPECT_NEAR(massive.usv_nu().x() / light.usv_nu().x(), 0.8, 0.01);
+}

@@ -92,6 +92,10 @@ TEST(Simulator, DisabledEffectsWithAnyParametersAndSeedGiveTheBareModel) {
   odd.world_force.force_N = 900.0;
   odd.world_force.gusts = true;
   odd.current.speed_ms = 1.0;
+  odd.stinger_asymmetry.yaw_moment_per_neg_surge = 40.0;
+  odd.stinger_asymmetry.when_raised = true;
+  odd.inertia_mismatch.iz_scale = 3.0;
+  odd.inertia_mismatch.m_scale = 0.5;
   Simulator bare(vessel(), SimParams{}, 1);
   Simulator other(vessel(), odd, 99);
   for (int tick = 0; tick < 1500; ++tick) {

@@ -4,12 +4,13 @@
 // no_missing_effect, parameters within tolerance, gap after <= 50 % of before.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <vector>
 
 #include "blind_cases.hpp"
-#include "sim_cases.hpp"
 
 using namespace usv::simgap;
 
@@ -34,6 +35,9 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
   int params_total = 0;
   int gap_ok = 0;
   int gap_total = 0;
+  std::map<std::string, std::vector<double>> errors;
+  std::vector<double> gap_ratios;
+  int wave_ci_inside = 0, wave_ci_total = 0;
   for (int i = 0; i < nulls + singles + pairs; ++i) {
     const blind::Case c = blind::make_case(2, i, nulls, singles, duration);
     const blind::Outcome out = blind::run_case(vessel, c);
@@ -48,7 +52,11 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
       if (out.deterministic) {
         ++gap_total;
         gap_ok += out.gap_ratio <= 0.5 ? 1 : 0;
+        gap_ratios.push_back(out.gap_ratio);
       }
+      for (const auto& [name, error] : out.errors) errors[name].push_back(error);
+      wave_ci_inside += out.wave_ci_inside;
+      wave_ci_total += out.wave_ci_total;
     }
     std::printf("case %3d seed %llu hidden %-40s named %-40s %s%s\n", i,
                 static_cast<unsigned long long>(c.seed), out.truth.c_str(), out.named.c_str(),
@@ -74,40 +82,22 @@ TEST(BlindCampaign, MeetsTheIssueTargets) {
               params_strict, params_total, pct(params_strict, params_total));
   std::printf("gap after <= 50 %% before %d/%d (%.1f %%)\n", gap_ok, gap_total,
               pct(gap_ok, gap_total));
+  std::printf(
+      "\nParameter errors (delay s, directions deg, others relative; median / 90th pct "
+      "/ max, cases):\n");
+  auto quantile = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  for (const auto& [name, list] : errors)
+    std::printf("  %-40s %8.4f %8.4f %8.4f  (%zu)\n", name.c_str(), quantile(list, 0.5),
+                quantile(list, 0.9), quantile(list, 1.0), list.size());
+  std::printf("wave parameters inside their 95 %% CI   %d/%d\n", wave_ci_inside, wave_ci_total);
+  std::printf("gap ratio after/before (deterministic): median %.3f, 90th pct %.3f, max %.3f\n",
+              quantile(gap_ratios, 0.5), quantile(gap_ratios, 0.9), quantile(gap_ratios, 1.0));
   EXPECT_GE(pct(right[0], total[0]), 95.0);
   EXPECT_GE(pct(right[1], total[1]), 95.0);
   EXPECT_GE(pct(right[2], total[2]), 80.0);
   EXPECT_GE(pct(params_ok, params_total), 95.0);
   EXPECT_GE(pct(gap_ok, gap_total), 95.0);
-}
-
-TEST(BlindCampaign, SimulatorMadeLogs) {
-  // Logs made by the project's simulator (RK4, its delay queue, world force, current, noise):
-  // the workflow did not make these itself.
-  const auto vessel = usv::model::load_vessel(blind::kVesselFile);
-  const int cases = env_int("SIMGAP_BLIND_SIM_CASES", 42);
-  const double duration = env_int("SIMGAP_BLIND_DURATION_S", 900);
-  std::map<std::string, std::map<std::string, int>> confusion;
-  int right = 0, params_ok = 0, named_right = 0;
-  for (int i = 0; i < cases; ++i) {
-    const blind::SimCase c = blind::make_sim_case(3, i, duration);
-    const blind::Outcome out = blind::run_sim_case(vessel, c);
-    right += out.right ? 1 : 0;
-    if (out.right && !c.hidden.empty()) {
-      ++named_right;
-      params_ok += out.params_ok ? 1 : 0;
-    }
-    confusion[out.truth][out.right ? "right" : out.named]++;
-    std::printf("sim case %3d hidden %-30s named %-30s %s%s\n", i, out.truth.c_str(),
-                out.named.c_str(), out.params_ok ? "" : "params off:", out.param_detail.c_str());
-    std::fflush(stdout);
-  }
-  std::printf("\nSimulator-made logs, confusion (hidden -> named):\n");
-  for (const auto& [truth, row] : confusion) {
-    std::printf("  %-30s", truth.c_str());
-    for (const auto& [named, count] : row) std::printf(" %s:%d", named.c_str(), count);
-    std::printf("\n");
-  }
-  std::printf("right %d/%d, params within tolerance %d/%d\n", right, cases, params_ok, named_right);
-  EXPECT_GE(100.0 * right / cases, 90.0);
 }

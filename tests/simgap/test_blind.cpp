@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "blind_cases.hpp"
-#include "sim_cases.hpp"
 
 using namespace usv::simgap;
 
@@ -27,22 +26,4 @@ TEST_P(BlindCase, NamesTheHiddenEffectAndItsParameters) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Campaign, BlindCase, ::testing::Range(0, kNulls + kSingles + kPairs));
-}  // namespace
-
-namespace {
-class SimulatorBlindCase : public ::testing::TestWithParam<int> {};
-
-// Logs made by the project's simulator (RK4, its delay queue, world force, current, noise).
-TEST_P(SimulatorBlindCase, NamesTheHiddenEffectOnSimulatorLogs) {
-  static const auto vessel = usv::model::load_vessel(blind::kVesselFile);
-  const blind::SimCase c = blind::make_sim_case(1, GetParam(), 360.0);
-  const blind::Outcome out = blind::run_sim_case(vessel, c);
-  EXPECT_TRUE(out.right) << "hidden " << out.truth << ", named " << out.named;
-  EXPECT_TRUE(out.params_ok) << "hidden " << out.truth << ":" << out.param_detail;
-  if (!c.hidden.empty() && out.right) {
-    EXPECT_LE(out.gap_ratio, 0.5) << out.truth;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Simulator, SimulatorBlindCase, ::testing::Range(0, 7));
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "sim/replay.hpp"
 #include "sim/simulator.hpp"
+#include "simgap/generator.hpp"
 #include "simgap/identify.hpp"
 #include "simgap/output.hpp"
 
@@ -172,6 +173,15 @@ TEST(SimGapOutput, EffectsFileOfEveryCandidateLoadsInTheSimulator) {
   effects.current_east_ms = 0.25;
   effects.current_measured_relative = true;
   effects.velocity_bias = usv::model::Vector3(0.02, -0.01, 0.003);
+  effects.yaw_moment_per_neg_surge = -1.5;
+  effects.asymmetry_when_raised = true;
+  effects.iz_scale = 1.4;
+  effects.m_scale = 0.9;
+  effects.wave_gain_north = 700.0;
+  effects.wave_gain_east = 650.0;
+  effects.wave_gain_yaw = 400.0;
+  effects.wave_natural_frequency = 1.2;
+  effects.wave_damping = 0.08;
   const std::string path = testing::TempDir() + "/every_candidate_effects.yaml";
   usv::simgap::write_text(
       path, usv::simgap::effects_yaml(effects, usv::model::Vector3(0.01, 0.01, 0.002)));
@@ -190,4 +200,53 @@ TEST(SimGapOutput, EffectsFileOfEveryCandidateLoadsInTheSimulator) {
   EXPECT_NEAR(params.velocity_bias.u_ms, 0.02, 1e-12);
   EXPECT_NEAR(params.velocity_bias.v_ms, -0.01, 1e-12);
   EXPECT_NEAR(params.velocity_bias.r_rads, 0.003, 1e-12);
+  EXPECT_TRUE(params.stinger_asymmetry.enabled);
+  EXPECT_TRUE(params.stinger_asymmetry.when_raised);
+  EXPECT_NEAR(params.stinger_asymmetry.yaw_moment_per_neg_surge, -1.5, 1e-12);
+  EXPECT_TRUE(params.inertia_mismatch.enabled);
+  EXPECT_NEAR(params.inertia_mismatch.iz_scale, 1.4, 1e-12);
+  EXPECT_NEAR(params.inertia_mismatch.m_scale, 0.9, 1e-12);
+  EXPECT_TRUE(params.waves.enabled);
+  EXPECT_EQ(params.waves.gain, (std::vector<double>{700.0, 650.0, 400.0}));
+  EXPECT_NEAR(params.waves.natural_frequency[2], 1.2, 1e-12);
+  EXPECT_NEAR(params.waves.damping[0], 0.08, 1e-12);
+  // And back: what the simulator holds is what was written.
+  const usv::simgap::EffectSet back = usv::simgap::effects_from_sim(params);
+  EXPECT_NEAR(back.delay_s, 0.5, 1e-12);
+  EXPECT_NEAR(back.yaw_moment_per_neg_surge, -1.5, 1e-12);
+  EXPECT_TRUE(back.asymmetry_when_raised);
+  EXPECT_NEAR(back.iz_scale, 1.4, 1e-12);
+  EXPECT_NEAR(back.wave_gain_yaw, 400.0, 1e-12);
+  EXPECT_TRUE(back.current_measured_relative);
+}
+
+// The blind generator's logs come from the simulator with the effects file's settings: the
+// inertia mismatch and Stinger asymmetry found in a log made that way are the simulator's.
+TEST(SimGapOutput, GeneratorRunsTheSimulatorWithTheWrittenEffects) {
+  const auto vessel = usv::model::load_vessel(kVesselFile);
+  usv::simgap::GeneratorOptions options;
+  options.duration_s = 120.0;
+  usv::core::RandomStream random(11, 1);
+  const usv::simgap::Log schedule = usv::simgap::demand_schedule(options, random);
+  usv::simgap::EffectSet effects;
+  effects.iz_scale = 1.5;
+  const usv::sim::SimParams params = usv::simgap::hidden_effects_params(effects, options);
+  EXPECT_TRUE(params.inertia_mismatch.enabled);
+  EXPECT_TRUE(params.measurement_noise.enabled);
+  EXPECT_EQ(params.integrator, "rk4");
+  const usv::simgap::Log log = usv::simgap::simulate_log(vessel, schedule, params, 5);
+  // The same run by hand through the simulator.
+  usv::sim::Simulator sim(vessel, params, 5);
+  sim.reset(usv::model::Vector3::Zero(), usv::model::Vector3::Zero(),
+            usv::core::Pose2D{1e5, 1e5, 0.0});
+  for (std::size_t k = 0; k + 1 < log.size(); ++k) {
+    sim.set_stinger(log.stinger[k] ? usv::sim::StingerState::kSubmerged
+                                   : usv::sim::StingerState::kRaised);
+    sim.step(log.demand[k], usv::sim::StingerCommand::kNone);
+  }
+  EXPECT_NEAR((sim.navigation().eta - log.eta.back()).norm(), 0.0, 1e-9);
+  // Without the mismatch the track differs.
+  const usv::simgap::Log bare = usv::simgap::simulate_log(
+      vessel, schedule, usv::simgap::hidden_effects_params({}, options), 5);
+  EXPECT_GT(std::abs(bare.eta.back().z() - log.eta.back().z()), 0.01);
 }
