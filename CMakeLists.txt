@@ -25,6 +25,18 @@ if(USV_WARNINGS_AS_ERRORS)
   target_compile_options(usv_warnings INTERFACE -Werror)
 endif()
 
+# Fuzzing build (tests/fuzz/run_fuzz.sh): clang's coverage instrumentation with ASan and UBSan
+# on all code built here, so that libFuzzer sees and checks the project's code and the
+# generated type support; the libFuzzer binaries themselves are in tests/fuzz.
+option(USV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(USV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "USV_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -32,8 +32,15 @@ bool WallClock::sleep_until(core::TimeNs t_ns, std::chrono::nanoseconds wall_tim
   }
 }
 
-SimulatedClock::SimulatedClock(Participant& participant) {
+SimulatedClock::SimulatedClock(Participant& participant, ReaderEventCallback on_event,
+                               const SampleGate::Limits& limits) {
   Subscriber<msg::SimClock>::Options options;
+  options.on_event = std::move(on_event);
+  options.gate = limits;
+  options.now = [this]() -> std::optional<SampleGate::Now> {
+    if (!started()) return std::nullopt;
+    return SampleGate::Now{now_ns(), time_warp()};
+  };
   options.on_sample = [this](const msg::SimClock& tick) {
     advance(tick.stamp_ns(), tick.time_warp());
   };

@@ -12,6 +12,8 @@
 #include <mutex>
 
 #include "core/time.hpp"
+#include "dds/reader_status.hpp"
+#include "dds/sample_gate.hpp"
 #include "usv_idl/types.hpp"
 
 namespace usv::dds {
@@ -41,8 +43,13 @@ class WallClock final : public Clock {
 
 class SimulatedClock final : public Clock {
  public:
-  /// Subscribes to sim/clock on `participant` (which must outlive the clock).
-  explicit SimulatedClock(Participant& participant);
+  /// Subscribes to sim/clock on `participant` (which must outlive the clock). `on_event`
+  /// gets the reader's events (rejections, ...); `limits` are the stamp and seq checks of
+  /// its samples, the stamps checked against this clock itself (once started, the future
+  /// limit stretched by the time warp): a forged far-future sim/clock would otherwise stop
+  /// the clock forever, since it never goes back.
+  explicit SimulatedClock(Participant& participant, ReaderEventCallback on_event = {},
+                          const SampleGate::Limits& limits = {});
   ~SimulatedClock() override;
 
   /// The newest simulated time received; 0 before the first sim/clock sample. Never goes

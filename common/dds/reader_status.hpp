@@ -1,11 +1,30 @@
 #pragma once
 // What a reader or writer of the DDS layer reports about itself: counters for health, and
 // the events it surfaces to the service (DESIGN.md section 5).
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 namespace usv::dds {
+
+/// Why a sample was rejected by the guarded take; each kind is counted on its own in health
+/// (as "rej_<name>", see to_string()).
+enum class RejectKind {
+  kUndecodable,    ///< malformed CDR: the deserialiser threw or failed
+  kNonFinite,      ///< a NaN or infinite number
+  kOutOfRange,     ///< a value outside its IDL range or physical plausibility, an enum value
+                   ///< outside its enumeration, a sequence longer than its bound
+  kStampFuture,    ///< stamp_ns further ahead of the reader's clock than allowed
+  kStampPast,      ///< stamp_ns older than allowed by the reader's clock
+  kSeqRepeated,    ///< the same seq again from the same writer (a replay)
+  kSeqDecreasing,  ///< a lower seq than the writer's previous accepted one
+};
+inline constexpr std::size_t kRejectKinds = 7;
+
+/// Health counter name of a rejection kind, e.g. "rej_nonfinite".
+const char* to_string(RejectKind kind);
 
 /// Something that happened to a reader.
 struct ReaderEvent {
@@ -22,6 +41,7 @@ struct ReaderEvent {
   std::string topic;
   std::uint64_t total = 0;  ///< running total of this kind of event on this reader
   std::string detail;       ///< reason of a rejection, and similar
+  RejectKind reject_kind = RejectKind::kUndecodable;  ///< why, for kRejected only
 };
 
 const char* to_string(ReaderEvent::Kind kind);
@@ -38,7 +58,13 @@ struct ReaderCounters {
   std::int32_t matched_writers = 0;        ///< writers matched now
   std::int32_t alive_writers = 0;          ///< matched writers alive now
   bool stale = false;  ///< deadline missed or startup timed out, and no sample since
+  /// Rejections by kind (index: RejectKind); rejected_undecodable is the kUndecodable entry,
+  /// rejected_invalid the sum of all others.
+  std::array<std::uint64_t, kRejectKinds> rejected_by{};
   std::uint64_t rejected() const { return rejected_undecodable + rejected_invalid; }
+  std::uint64_t rejected_of(RejectKind kind) const {
+    return rejected_by[static_cast<std::size_t>(kind)];
+  }
 };
 
 /// Counters of one writer.

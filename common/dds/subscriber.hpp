@@ -6,7 +6,10 @@
 // rejected_undecodable and dropped; a sample that fails the validator (default:
 // validation::invalid_reason(), e.g. non-finite fields, enums out of range) is counted in
 // rejected_invalid and dropped. Neither is ever fatal, and the reader goes on with the next
-// sample.
+// sample. After the validator, a SampleGate (sample_gate.hpp) checks the stamp against
+// Options::now with Options::gate's limits, and the seq against the same writer's previous
+// one. Every rejection is counted by its RejectKind (counters().rejected_by) and reported
+// as kRejected with that kind.
 //
 // Deadline (from the reader's QoS profile): each miss is counted, marks the input stale and
 // is reported as ReaderEvent::kDeadlineMissed; the next accepted sample clears the stale mark
@@ -34,6 +37,7 @@
 #include "dds/guarded_type.hpp"
 #include "dds/participant.hpp"
 #include "dds/reader_status.hpp"
+#include "dds/sample_gate.hpp"
 #include "dds/topics.hpp"
 #include "dds/validation.hpp"
 
@@ -49,8 +53,14 @@ class Subscriber {
   struct Options {
     /// data_reader profile; empty = reader_profile(topic.qos).
     std::string profile;
-    /// Empty = validation::invalid_reason() for T.
+    /// Empty = validation::check() for T (its rejections are counted by kind); a custom
+    /// validator's rejections count as kOutOfRange.
     Validator validate;
+    /// Stamp and seq checks after the validator; default: seq only.
+    SampleGate::Limits gate;
+    /// The reader's clock for the stamp checks; empty or nullopt = no stamp checks. Called
+    /// on the taking thread.
+    std::function<std::optional<SampleGate::Now>()> now;
     /// If set, accepted samples are delivered here on the DDS listener thread.
     SampleCallback on_sample;
     /// Deadline, liveliness, rejection, startup and recovery events.
@@ -71,10 +81,8 @@ class Subscriber {
         topic_name_(topic_name),
         options_(std::move(options)),
         listener_(*this),
-        created_(std::chrono::steady_clock::now()) {
-    if (!options_.validate) {
-      options_.validate = [](const T& sample) { return validation::invalid_reason(sample); };
-    }
+        created_(std::chrono::steady_clock::now()),
+        gate_(options_.gate) {
     participant_.require_reader_profile(profile);
     auto* topic = participant_.topic(topic_name_, participant_.register_type<T>());
     reader_ = participant_.subscriber()->create_datareader_with_profile(
@@ -250,6 +258,8 @@ class Subscriber {
         thrown = "unknown exception";
       }
       const detail::DeserializeRecord seen = record;
+      const std::optional<SampleGate::Now> now =
+          options_.now ? options_.now() : std::optional<SampleGate::Now>{};
       std::lock_guard<std::mutex> lock(mutex_);
       // Deserialisations that failed inside this take (Fast DDS may have skipped them or
       // may hand us the failed sample: either way they are rejected).
@@ -257,19 +267,28 @@ class Subscriber {
       if (!thrown.empty() && undecodable == 0) undecodable = 1;
       if (undecodable > 0) {
         counters_.rejected_undecodable += undecodable;
+        counters_.rejected_by[static_cast<std::size_t>(RejectKind::kUndecodable)] += undecodable;
         events.push_back({ReaderEvent::Kind::kRejected, topic_name_, counters_.rejected(),
-                          "undecodable sample" + (thrown.empty() ? "" : ": " + thrown)});
+                          "undecodable sample" + (thrown.empty() ? "" : ": " + thrown),
+                          RejectKind::kUndecodable});
       }
       if (!thrown.empty()) continue;
       if (result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_NO_DATA) return {};
       if (result != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return {};
       if (!info.valid_data) continue;           // dispose/unregister notice, no data
       if (seen.any && !seen.last_ok) continue;  // the sample handed to us is the bad one
-      const std::string reason = options_.validate(sample);
-      if (!reason.empty()) {
+      validation::Verdict verdict =
+          options_.validate
+              ? validation::Verdict{RejectKind::kOutOfRange, options_.validate(sample)}
+              : validation::check(sample);
+      if (verdict.ok()) {
+        verdict = gate_.admit(writer_id(info), sample.stamp_ns(), sample.seq(), now);
+      }
+      if (!verdict.ok()) {
         ++counters_.rejected_invalid;
+        ++counters_.rejected_by[static_cast<std::size_t>(verdict.kind)];
         events.push_back({ReaderEvent::Kind::kRejected, topic_name_, counters_.rejected(),
-                          "invalid sample: " + reason});
+                          "invalid sample: " + verdict.reason, verdict.kind});
         continue;
       }
       ++counters_.accepted;
@@ -282,6 +301,17 @@ class Subscriber {
       return sample;
     }
     return {};
+  }
+
+  /// The writer of a sample (FNV-1a of its GUID), for the per-writer seq check.
+  static std::uint64_t writer_id(const eprosima::fastdds::dds::SampleInfo& info) {
+    std::uint64_t hash = 14695981039346656037ull;
+    constexpr std::size_t kGuidBytes = 16;
+    for (std::size_t i = 0; i < kGuidBytes; ++i) {
+      hash =
+          (hash ^ static_cast<std::uint8_t>(info.publication_handle.value[i])) * 1099511628211ull;
+    }
+    return hash;
   }
 
   void emit(const std::vector<ReaderEvent>& events) const {
@@ -300,6 +330,7 @@ class Subscriber {
   std::mutex take_mutex_;      // one take at a time
   std::mutex callback_mutex_;  // held while a listener callback runs
   ReaderCounters counters_;
+  SampleGate gate_;  // under mutex_
   bool ever_accepted_ = false;
   bool startup_fired_ = false;
 };

@@ -94,4 +94,24 @@ const char* to_string(ReaderEvent::Kind kind) {
   return "unknown";
 }
 
+const char* to_string(RejectKind kind) {
+  switch (kind) {
+    case RejectKind::kUndecodable:
+      return "rej_undecodable";
+    case RejectKind::kNonFinite:
+      return "rej_nonfinite";
+    case RejectKind::kOutOfRange:
+      return "rej_out_of_range";
+    case RejectKind::kStampFuture:
+      return "rej_stamp_future";
+    case RejectKind::kStampPast:
+      return "rej_stamp_past";
+    case RejectKind::kSeqRepeated:
+      return "rej_seq_repeated";
+    case RejectKind::kSeqDecreasing:
+      return "rej_seq_decreasing";
+  }
+  return "rej_unknown";
+}
+
 }  // namespace usv::dds

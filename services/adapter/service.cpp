@@ -80,7 +80,12 @@ Service::Service(const std::string& name, const ServiceOptions& options)
       dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_});
   participant_->require_reader_profile("control_reader_sync");
   if (options_.clock == "sim") {
-    clock_ = std::make_unique<dds::SimulatedClock>(*participant_);
+    // The clock's own reader: seq checks and a far-future check against the clock itself,
+    // its rejections counted with the service's.
+    dds::SampleGate::Limits clock_limits = event_gate_limits();
+    auto clock = std::make_unique<dds::SimulatedClock>(*participant_, event_logger(), clock_limits);
+    simulated_clock_ = clock.get();
+    clock_ = std::move(clock);
   } else {
     clock_ = std::make_unique<dds::WallClock>();
   }
@@ -106,11 +111,32 @@ dds::ReaderEventCallback Service::event_logger() {
   return [this](const dds::ReaderEvent& event) {
     using Kind = dds::ReaderEvent::Kind;
     if (event.kind == Kind::kDeadlineMissed) ++deadline_misses_;
-    if (event.kind == Kind::kRejected) ++rejected_;
+    if (event.kind == Kind::kRejected) {
+      ++rejected_;
+      ++rejected_by_[static_cast<std::size_t>(event.reject_kind)];
+    }
     if (event.kind == Kind::kLivelinessGained) return;  // routine at startup
     log(std::string(dds::to_string(event.kind)) + " on " + event.topic + " (total " +
         std::to_string(event.total) + ")" + (event.detail.empty() ? "" : ": " + event.detail));
   };
+}
+
+std::optional<dds::SampleGate::Now> Service::stack_now() const {
+  if (!clock_) return std::nullopt;
+  if (simulated_clock_ != nullptr) {
+    if (!simulated_clock_->started()) return std::nullopt;
+    return dds::SampleGate::Now{simulated_clock_->now_ns(), simulated_clock_->time_warp()};
+  }
+  return dds::SampleGate::Now{clock_->now_ns(), 1.0};
+}
+
+dds::SampleGate::Limits Service::control_gate_limits() const {
+  return {core::from_seconds(config_.stack.input_gate.max_future_s),
+          core::from_seconds(config_.stack.input_gate.max_age_s), true};
+}
+
+dds::SampleGate::Limits Service::event_gate_limits() const {
+  return {core::from_seconds(config_.stack.input_gate.max_future_s), 0, true};
 }
 
 void Service::log(const std::string& text) {
@@ -147,7 +173,11 @@ void Service::publish_health() {
     h.level(level_);
     h.deadline_misses(deadline_misses_.load());
     h.rejected_samples(rejected_.load());
-    for (const auto& [name, value] : counters_) {
+    std::map<std::string, std::uint64_t> counters = counters_;
+    for (std::size_t kind = 0; kind < dds::kRejectKinds; ++kind) {
+      counters[dds::to_string(static_cast<dds::RejectKind>(kind))] = rejected_by_[kind].load();
+    }
+    for (const auto& [name, value] : counters) {
       if (h.counters().size() >= 16) break;
       msg::HealthCounter c;
       c.name(name.substr(0, 32));

@@ -8,6 +8,7 @@
 //   adapter::add_options(args, options);
 //   args.parse_or_exit(argc, argv);
 //   return adapter::run_service("controller", [&] { ... return 0; });
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "dds/clock.hpp"
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
+#include "dds/sample_gate.hpp"
 #include "dds/stop_signal.hpp"
 #include "dds/subscriber.hpp"
 
@@ -61,7 +63,8 @@ class Service {
   bool sync() const { return options_.sync; }
 
   /// Reader options for a control topic: the sync-mode reliable profile when --sync, the
-  /// startup timeout, and the event logger.
+  /// startup timeout, the event logger, and the stamp checks (future and age, input_gate)
+  /// against the service's clock.
   template <class T>
   typename dds::Subscriber<T>::Options control_reader_options() {
     typename dds::Subscriber<T>::Options o;
@@ -69,17 +72,28 @@ class Service {
     o.startup_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
         std::chrono::duration<double>(options_.startup_timeout_s));
     o.on_event = event_logger();
+    o.gate = control_gate_limits();
+    o.now = [this] { return stack_now(); };
     return o;
   }
+  /// Reader options for an event topic: the event logger and the future-stamp check (no age
+  /// check: transient-local hands late joiners old events by design).
   template <class T>
   typename dds::Subscriber<T>::Options event_reader_options() {
     typename dds::Subscriber<T>::Options o;
     o.on_event = event_logger();
+    o.gate = event_gate_limits();
+    o.now = [this] { return stack_now(); };
     return o;
   }
   /// Logs deadline misses, rejections, startup timeouts, recoveries and liveliness changes,
-  /// and counts them for health.
+  /// and counts them for health (rejections by kind: the rej_* counters).
   dds::ReaderEventCallback event_logger();
+  /// The clock for the stamp checks: nullopt while a simulated clock has not started; the
+  /// tolerance scale is the simulated clock's time warp (at least 1).
+  std::optional<dds::SampleGate::Now> stack_now() const;
+  dds::SampleGate::Limits control_gate_limits() const;
+  dds::SampleGate::Limits event_gate_limits() const;
 
   /// One line on stdout, prefixed with the service name and the stack time.
   void log(const std::string& text);
@@ -94,6 +108,9 @@ class Service {
 
   std::uint64_t deadline_misses() const { return deadline_misses_.load(); }
   std::uint64_t rejected_samples() const { return rejected_.load(); }
+  std::uint64_t rejected_of(dds::RejectKind kind) const {
+    return rejected_by_[static_cast<std::size_t>(kind)].load();
+  }
 
  private:
   std::string name_;
@@ -101,6 +118,7 @@ class Service {
   StackConfig config_;
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Clock> clock_;
+  const dds::SimulatedClock* simulated_clock_ = nullptr;  // clock_ when it is simulated
   const dds::StopSignal& stop_;
   std::unique_ptr<dds::Publisher<msg::Health>> health_writer_;
   std::mutex health_mutex_;
@@ -110,6 +128,7 @@ class Service {
   std::chrono::steady_clock::time_point next_health_;
   std::atomic<std::uint64_t> deadline_misses_{0};
   std::atomic<std::uint64_t> rejected_{0};
+  std::array<std::atomic<std::uint64_t>, dds::kRejectKinds> rejected_by_{};
   std::mutex log_mutex_;
 };
 

@@ -16,9 +16,19 @@ void declare(config::Schema& s, SyncParams& p) {
            "synchronous mode: wall time guidance waits for a plan it requested");
 }
 
+void declare(config::Schema& s, InputGateParams& p) {
+  s.number("max_future_s", p.max_future_s, 5.0, {0.1, 3600.0}, "s",
+           "a sample stamped further ahead of the service's clock is rejected (x time warp)");
+  s.number("max_age_s", p.max_age_s, 60.0, {0.5, 86400.0}, "s",
+           "a control-topic sample stamped older than this is rejected (x time warp)");
+}
+
 void declare(config::Schema& s, StackParams& p) {
   s.group("origin", p.origin, "local NED origin (the AUV nose's position at the start)");
   s.group("position_gate", p.position_gate, "nav_ingest: position-jump rejection");
+  s.group("auv_fix_gate", p.auv_fix_gate,
+          "auv_tracker: AUV fixes farther from the last accepted one than the AUV can move");
+  s.group("input_gate", p.input_gate, "every reader: stamps too far ahead or behind the clock");
   s.group("auv_pose_change", p.auv_pose_change, "auv_tracker: pose-change flag");
   s.group("gateway", p.gateway, "jet_gateway: staleness of demands");
   s.number("keep_alive_timeout_s", p.keep_alive_timeout_s, 0.5, {0.05, 10.0}, "s",

@@ -22,10 +22,22 @@ struct SyncParams {
 };
 void declare(config::Schema& schema, SyncParams& params);
 
+/// Stamp checks of every reader of the stack (dds::SampleGate): how far a sample's stamp may
+/// lie ahead of or behind the service's clock, in stack time at time warp 1 (stretched by the
+/// warp of a simulated clock). Gross errors only: staleness as a control matter is the
+/// gateway's (gateway.stale_after_s).
+struct InputGateParams {
+  double max_future_s = 5.0;  // a stamp further ahead of the service's clock is rejected
+  double max_age_s = 60.0;    // control topics: a stamp older than this is rejected
+};
+void declare(config::Schema& schema, InputGateParams& params);
+
 /// Parameters of the services themselves (config/services/stack.yaml).
 struct StackParams {
   geodesy::GeodeticOrigin origin;  // local NED origin: the AUV nose's initial position
   ingest::PositionGateParams position_gate;
+  ingest::PositionGateParams auv_fix_gate;  // auv_tracker: jumps of the AUV's fixes
+  InputGateParams input_gate;
   ingest::PoseChangeParams auv_pose_change;
   control::GatewayParams gateway;
   double keep_alive_timeout_s = 0.5;  // the jets go neutral without a keep-alive this long

@@ -7,6 +7,7 @@
 #include "adapter/service.hpp"
 #include "geodesy/geodesy.hpp"
 #include "ingest/pose_change.hpp"
+#include "ingest/position_gate.hpp"
 #include "mission/auv_tracker.hpp"
 
 namespace usv {
@@ -18,6 +19,10 @@ int run(const adapter::ServiceOptions& options) {
   const geodesy::LocalNed frame(config.stack.origin);
   mission::AuvTracker tracker(config.setup.scenario.params.tracker);
   ingest::PoseChangeDetector pose_change(config.stack.auv_pose_change);
+  // A fix farther from the last accepted one than the AUV can drift is a jump (a bad
+  // acoustic fix): dropped, unless it persists (zero velocity: the gate allows
+  // max_innovation_m + speed_margin_m_s x dt).
+  ingest::PositionJumpGate fix_gate(config.stack.auv_fix_gate);
 
   dds::Subscriber<msg::AuvFix> fixes(service.participant(), dds::topics::kAuvFix,
                                      service.event_reader_options<msg::AuvFix>());
@@ -27,7 +32,7 @@ int run(const adapter::ServiceOptions& options) {
   service.log("ready");
   service.publish_health();
 
-  std::uint64_t fix_count = 0, published = 0, changes = 0;
+  std::uint64_t fix_count = 0, published = 0, changes = 0, fix_jumps = 0, fix_reinits = 0;
   double last_heading = 0.0;
   bool was_valid = false;
   while (!service.stop().requested()) {
@@ -36,6 +41,19 @@ int run(const adapter::ServiceOptions& options) {
     auto take_fixes = [&] {
       for (const msg::AuvFix& f : fixes.take_all()) {
         const model::Vector3 ned = frame.to_ned({f.latitude_deg(), f.longitude_deg(), 0.0});
+        const ingest::GatedPosition gated =
+            fix_gate.step(f.stamp_ns(), ned.x(), ned.y(), 0.0, 0.0, 0.0);
+        if (gated.rejected) {
+          if (fix_jumps++ % 10 == 0) {
+            service.log("AUV fix jump rejected: " + std::to_string(gated.innovation_m) +
+                        " m from the last accepted fix");
+          }
+          continue;
+        }
+        if (gated.reinitialised) {
+          ++fix_reinits;
+          service.log("sustained AUV fix jump accepted: re-initialised");
+        }
         if (f.heading_valid()) last_heading = f.heading_rad();
         tracker.fix(f.stamp_ns(), core::Pose2D{ned.x(), ned.y(), last_heading});
         ++fix_count;
@@ -64,6 +82,8 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("fixes", fix_count);
     service.set_counter("states", published);
     service.set_counter("pose_changes", changes);
+    service.set_counter("fix_jumps_rejected", fix_jumps);
+    service.set_counter("fix_jump_reinits", fix_reinits);
     service.tick();
   }
   return 0;

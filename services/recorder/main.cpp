@@ -126,6 +126,7 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
       // name, so health is read typed and serialised back to the same CDR bytes.
       dds::Subscriber<msg::Health>::Options o;
       o.profile = dds::recorder_reader_profile(topic.qos);
+      o.on_event = service.event_logger();  // rejected reports counted in its own health
       o.on_sample = [&recording, channel, name = topic.name](const msg::Health& h) {
         idl::TypeSupport<msg::Health>::PubSubType type;
         msg::Health copy = h;

@@ -63,15 +63,27 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
   dds::Publisher<msg::StingerState> stinger_writer(p, dds::topics::kStingerState, event_profile);
   dds::Publisher<msg::SimTruth> truth_writer(p, dds::topics::kSimTruth);
   dds::Publisher<msg::SimClock> clock_writer(p, dds::topics::kSimClock);
+  // The simulator's service clock is the wall clock, but it is the stack's clock: its readers
+  // check stamps against the simulated time.
+  auto simulated_now = [&simulator, warp = options.sync ? 1.0 : so.time_warp] {
+    return std::optional<dds::SampleGate::Now>(dds::SampleGate::Now{simulator.now(), warp});
+  };
   auto demand_options = service.control_reader_options<msg::ThrustDemand>();
   demand_options.startup_timeout = std::chrono::nanoseconds(0);
+  demand_options.now = simulated_now;
   dds::Subscriber<msg::ThrustDemand> demands(p, dds::topics::kJetThrustDemand, demand_options);
   auto keep_alive_options = service.control_reader_options<msg::KeepAlive>();
   keep_alive_options.startup_timeout = std::chrono::nanoseconds(0);
+  keep_alive_options.now = simulated_now;
   dds::Subscriber<msg::KeepAlive> keep_alives(p, dds::topics::kJetKeepAlive, keep_alive_options);
-  dds::Subscriber<msg::StingerCommand> stinger_commands(
-      p, dds::topics::kStingerCommand, service.event_reader_options<msg::StingerCommand>());
-  dds::Subscriber<msg::Health> health(p, dds::topics::kHealth);
+  auto stinger_options = service.event_reader_options<msg::StingerCommand>();
+  stinger_options.now = simulated_now;
+  dds::Subscriber<msg::StingerCommand> stinger_commands(p, dds::topics::kStingerCommand,
+                                                        stinger_options);
+  auto health_options = service.event_reader_options<msg::Health>();
+  health_options.gate = {};  // seq only: services stamp health with clocks of their own
+  health_options.now = nullptr;
+  dds::Subscriber<msg::Health> health(p, dds::topics::kHealth, health_options);
 
   auto log = [&](const std::string& text) {
     std::printf("[simulator t=%.1f] %s\n", core::to_seconds(simulator.now()), text.c_str());

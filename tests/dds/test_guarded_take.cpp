@@ -156,6 +156,46 @@ TEST(GuardedTake, NonFiniteFieldsAreCountedAsRejectedAndAGoodSampleIsStillAccept
   EXPECT_NE(details[1].find("r_radps"), std::string::npos) << details[1];
 }
 
+TEST(GuardedTake, ReplayedAndFutureStampedSamplesAreRejectedByKind) {
+  Participant writer_side(options("replay-writer"));
+  Participant reader_side(options("guarded-reader"));
+  Subscriber<msg::NavState>::Options reader_options;
+  reader_options.gate = SampleGate::Limits{5 * core::kNsPerSecond, 60 * core::kNsPerSecond, true};
+  reader_options.now = [] { return std::optional<SampleGate::Now>(SampleGate::Now{0, 1.0}); };
+  Subscriber<msg::NavState> reader(reader_side, topics::kNavState, reader_options);
+  RawWriter replay(writer_side, topics::kNavState.name, idl::TypeSupport<msg::NavState>::kTypeName,
+                   writer_profile(QosClass::kControl));
+  ASSERT_TRUE(eventually(
+      [&] { return replay.matched_readers() >= 1 && reader.counters().matched_writers >= 1; }));
+  msg::NavState state = good_state();
+  state.stamp_ns(0);
+  state.seq(7);
+  auto accepted = [&] { return reader.counters().accepted; };
+  auto rejected = [&](RejectKind kind) { return reader.counters().rejected_of(kind); };
+  ASSERT_TRUE(replay.write(serialized(state)));
+  ASSERT_TRUE(eventually([&] { return accepted() == 1; }, [&] { reader.take_all(); }));
+  ASSERT_TRUE(replay.write(serialized(state)));  // the same seq again: a replay
+  ASSERT_TRUE(eventually([&] { return rejected(RejectKind::kSeqRepeated) == 1; },
+                         [&] { reader.take_all(); }));
+  state.seq(3);
+  ASSERT_TRUE(replay.write(serialized(state)));
+  ASSERT_TRUE(eventually([&] { return rejected(RejectKind::kSeqDecreasing) == 1; },
+                         [&] { reader.take_all(); }));
+  state.seq(8);
+  state.stamp_ns(3600 * core::kNsPerSecond);  // an hour ahead of the reader's clock
+  ASSERT_TRUE(replay.write(serialized(state)));
+  ASSERT_TRUE(eventually([&] { return rejected(RejectKind::kStampFuture) == 1; },
+                         [&] { reader.take_all(); }));
+  state.stamp_ns(-3600 * core::kNsPerSecond);
+  ASSERT_TRUE(replay.write(serialized(state)));
+  ASSERT_TRUE(eventually([&] { return rejected(RejectKind::kStampPast) == 1; },
+                         [&] { reader.take_all(); }));
+  state.stamp_ns(0);  // seq 8 was never accepted: it still passes
+  ASSERT_TRUE(replay.write(serialized(state)));
+  ASSERT_TRUE(eventually([&] { return accepted() == 2; }, [&] { reader.take_all(); }));
+  EXPECT_EQ(reader.counters().rejected_invalid, 4u);
+}
+
 TEST(GuardedTake, ACustomValidatorRejectsWhatItIsToldTo) {
   Participant writer_side(options("writer"));
   Participant reader_side(options("reader"));

@@ -66,3 +66,28 @@ TEST(PositionJumpGate, DisabledPassesEverything) {
 
 }  // namespace
 }  // namespace usv::ingest
+
+namespace usv::ingest {
+namespace {
+
+// auv_tracker gates the AUV's fixes with zero velocity: a fix may move max_innovation_m +
+// speed_margin_m_s x dt from the last accepted one.
+TEST(AuvFixGate, AFixThatJumpsIsRejectedUntilTheJumpPersists) {
+  PositionJumpGate gate(PositionGateParams{true, 5.0, 2.0, 10.0});
+  const core::TimeNs s = core::kNsPerSecond;
+  EXPECT_FALSE(gate.step(0, 100.0, 50.0, 0.0, 0.0, 0.0).rejected);
+  EXPECT_FALSE(gate.step(1 * s, 100.4, 50.2, 0.0, 0.0, 0.0).rejected);  // drift: fine
+  const GatedPosition jump = gate.step(2 * s, 130.0, 50.0, 0.0, 0.0, 0.0);
+  EXPECT_TRUE(jump.rejected);
+  EXPECT_NEAR(jump.north_m, 100.4, 1e-9);  // held at the last accepted fix
+  EXPECT_FALSE(gate.step(3 * s, 100.6, 50.2, 0.0, 0.0, 0.0).rejected);  // back: accepted
+  // A jump that persists for reinit_after_s is accepted (the AUV really is there).
+  bool reinitialised = false;
+  for (int k = 4; k <= 20 && !reinitialised; ++k) {
+    reinitialised = gate.step(k * s, 160.0, 50.0, 0.0, 0.0, 0.0).reinitialised;
+  }
+  EXPECT_TRUE(reinitialised);
+}
+
+}  // namespace
+}  // namespace usv::ingest
