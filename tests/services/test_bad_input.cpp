@@ -198,7 +198,7 @@ class BadInputTest : public ::testing::Test {
         ASSERT_TRUE(writer.write(payload));
         if (kind) expected_.insert(*kind);
         // Keep-last-1 readers: give the service time to take each sample.
-        std::this_thread::sleep_for(25ms);
+        std::this_thread::sleep_for(pacing_);
       }
     }
   }
@@ -249,6 +249,7 @@ class BadInputTest : public ::testing::Test {
   std::string service_;
   int domain_ = 0;
   std::uint64_t next_seq_ = 1000;
+  std::chrono::milliseconds pacing_{25};
   std::set<dds::RejectKind> expected_;
   dds::WallClock clock_;
   std::unique_ptr<Process> process_;
@@ -500,6 +501,8 @@ TEST_F(BadInputTest, JetGatewayCountsEveryKindOnDemandsReferencesAndMission) {
 TEST_F(BadInputTest, SimulatorCountsEveryKindOnJetDemandsKeepAlivesStingerAndHealth) {
   // The simulator's readers check stamps against simulated time, which starts at 0.
   start("simulator", {"--duration", "600", "--settle", "0.2"});
+  // It takes its inputs once per 0.1 s tick (keep-last 1): one sample per tick at most.
+  pacing_ = 150ms;
   dds::Subscriber<msg::NavRaw> nav(*observer_, dds::topics::kNavRaw);  // lets it start ticking
   auto sim_now = [] { return core::TimeNs{0}; };
   inject(dds::topics::kJetThrustDemand, good_demand(), demand_breakage(), sim_now);
