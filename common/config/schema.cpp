@@ -353,7 +353,15 @@ void load_text(const std::string& text, const std::string& source, const Schema&
     out << source << ":" << (error.mark.line + 1) << ": not valid YAML: " << error.msg;
     throw ConfigError(out.str());
   }
-  schema.apply(root, source);
+  try {
+    schema.apply(root, source);
+  } catch (const YAML::Exception& error) {
+    // e.g. a mapping key that is not a scalar ("? {a: 1}: 2"): yaml-cpp's conversion error
+    // must not escape as anything but a ConfigError (found by tests/fuzz).
+    std::ostringstream out;
+    out << source << ":" << (error.mark.line + 1) << ": unusable YAML: " << error.msg;
+    throw ConfigError(out.str());
+  }
 }
 
 void load_file(const std::string& path, const Schema& schema) {

@@ -130,3 +130,11 @@ TEST(ConfigSchema, DescribeListsUnitRangeAndDescription) {
   EXPECT_NE(text.find("actuator_delay.delay_s (number, s) default 0.4, range [0, 5]: delay"),
             std::string::npos);
 }
+
+// Found by tests/fuzz (corpus/config/regression_non_scalar_key.yaml): a mapping key that is
+// itself a mapping made yaml-cpp's conversion error escape instead of a ConfigError.
+TEST(ConfigSchema, NonScalarKeyIsAConfigErrorNamingTheFileAndLine) {
+  const std::string error = error_of("name: calm\nactuator_delay:\n  ? {a: 1}\n  : 2\n");
+  EXPECT_EQ(error.rfind("scenario.yaml:", 0), 0u) << error;
+  EXPECT_NE(error_of("? [x, y]: 3\n"), "");
+}
