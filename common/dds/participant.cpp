@@ -8,6 +8,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "dds/domain.hpp"
+#include "dds/lossy_link.hpp"
 #include "dds/stop_signal.hpp"
 
 namespace usv::dds {
@@ -43,6 +44,12 @@ Participant::Participant(const ParticipantOptions& options)
                    options.participant_profile + "'");
   }
   qos.name(name_);
+  if (const auto link = LossyLinkSpec::from_environment()) {
+    // Tests of a lossy link: UDP through the link emulation only, no shared memory.
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(lossy_link_transport(*link));
+    qos.transport().use_builtin_transports = false;
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(domain_id_) +

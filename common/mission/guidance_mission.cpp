@@ -236,7 +236,17 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
 
   switch (phase_) {
     case Phase::kIdle:
-      if (in.auv.valid) enter(Phase::kTransit, in, "AUV fix received: start", out);
+      if (!in.auv.valid) break;
+      if (in.stinger_fraction > 0.0) {
+        // Starting with the Stinger (partly) down means joining an attempt already under way
+        // (guidance restarted mid-recovery, its state lost): abort that attempt to the safe
+        // state RETURN - raise the Stinger, back to the RV point, retry - rather than transit
+        // with the Stinger in the water.
+        enter(Phase::kReturn, in,
+              "abort: started with the Stinger down (attempt under way, state lost)", out);
+      } else {
+        enter(Phase::kTransit, in, "AUV fix received: start", out);
+      }
       break;
     case Phase::kTransit:
     case Phase::kReturn: {

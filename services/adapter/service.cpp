@@ -1,10 +1,12 @@
 #include "adapter/service.hpp"
 
 #include <sched.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -14,6 +16,18 @@
 #include "dds/error.hpp"
 
 namespace usv::adapter {
+
+namespace {
+// Set by SIGUSR1, cleared by SIGUSR2 (async-signal-safe: a lock-free atomic store only).
+std::atomic<bool> g_compute_trapped{false};
+extern "C" void set_compute_trap(int signal_number) {
+  g_compute_trapped.store(signal_number == SIGUSR1);
+}
+bool fault_injection_from_env() {
+  const char* value = std::getenv("USV_FAULT_INJECTION");
+  return value != nullptr && std::string(value) == "1";
+}
+}  // namespace
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
@@ -40,6 +54,10 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
               "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal", "N");
   args.option("--startup-timeout", o.startup_timeout_s,
               "report an input that sends nothing for this long after startup [s]", "SECONDS");
+  o.fault_injection = fault_injection_from_env();
+  args.flag("--fault-injection", o.fault_injection,
+            "tests only (also USV_FAULT_INJECTION=1): SIGUSR1 holds the compute loop until "
+            "SIGUSR2 while the DDS threads keep running");
 }
 
 int run_service(const std::string& name, const std::function<int()>& body) {
@@ -75,6 +93,18 @@ Service::Service(const std::string& name, const ServiceOptions& options)
       std::cerr << name_ << ": warning: cannot use SCHED_FIFO priority " << param.sched_priority
                 << " (" << std::strerror(errno) << "): running at normal priority" << std::endl;
     }
+  }
+  if (options_.fault_injection) {
+    struct sigaction action {};
+    action.sa_handler = &set_compute_trap;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    ::sigaction(SIGUSR1, &action, nullptr);
+    ::sigaction(SIGUSR2, &action, nullptr);
+    std::cerr << name_
+              << ": fault injection enabled (SIGUSR1 holds the compute loop, SIGUSR2 "
+                 "releases it)"
+              << std::endl;
   }
   participant_ = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_});
@@ -120,6 +150,18 @@ void Service::log(const std::string& text) {
   std::cout << "[" << name_ << " t=" << stamp << "] " << text << std::endl;
 }
 
+void Service::hold_if_trapped() {
+  if (!options_.fault_injection || !g_compute_trapped.load()) return;
+  log("FAULT INJECTION: compute loop held (SIGUSR1) until SIGUSR2; DDS threads keep running");
+  const auto held_since = std::chrono::steady_clock::now();
+  while (g_compute_trapped.load() && !stop_.requested()) {
+    stop_.wait_for(std::chrono::milliseconds(2));
+  }
+  const double held_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - held_since).count();
+  log("FAULT INJECTION: compute loop released after " + std::to_string(held_s) + " s wall");
+}
+
 void Service::set_health(msg::HealthLevel level, const std::string& text) {
   std::lock_guard<std::mutex> lock(health_mutex_);
   level_ = level;
@@ -163,6 +205,7 @@ bool wait_until(Service& service, const std::function<bool()>& ready,
                 std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!ready()) {
+    service.hold_if_trapped();
     if (service.stop().requested() || std::chrono::steady_clock::now() >= deadline) return false;
     service.participant().wait_for_data(std::chrono::milliseconds(2), &service.stop());
   }

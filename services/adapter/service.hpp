@@ -37,10 +37,14 @@ struct ServiceOptions {
   bool sync = false;          // synchronous simulation: reliable control readers, waits
   double startup_timeout_s = 10.0;
   int rt_priority = 0;  // > 0: run under SCHED_FIFO at this priority (as on the vessel)
+  // Test hook, off by default (--fault-injection or USV_FAULT_INJECTION=1): SIGUSR1 holds the
+  // service's compute loop until SIGUSR2, while its DDS threads (and so DDS liveliness) keep
+  // running. See hold_if_trapped().
+  bool fault_injection = false;
 };
 
 /// Adds --scenario, --preset, --config, --domain, --qos, --clock, --sync, --startup-timeout,
-/// --rt-priority.
+/// --rt-priority, --fault-injection.
 void add_options(cli::ArgParser& args, ServiceOptions& options);
 
 /// Runs `body`, turning startup errors (bad configuration, DDS entities that cannot be
@@ -83,6 +87,13 @@ class Service {
 
   /// One line on stdout, prefixed with the service name and the stack time.
   void log(const std::string& text);
+
+  /// Fault-injection hook (the "heartbeat trap" of the fault tests): when fault injection is
+  /// enabled and SIGUSR1 has arrived, blocks the calling thread - the loop that computes the
+  /// service's outputs - until SIGUSR2 (or a stop). The DDS threads keep running, so the
+  /// service's writers stay alive for DDS liveliness while it publishes nothing. Call it at
+  /// the top of the compute loop and wherever that loop waits. No effect when disabled.
+  void hold_if_trapped();
 
   /// Health state and counters; published by tick() at health_period_s (wall time).
   void set_health(msg::HealthLevel level, const std::string& text);

@@ -31,6 +31,7 @@ int run(const adapter::ServiceOptions& options) {
   double last_heading = 0.0;
   bool was_valid = false;
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
     // Fixes first: the simulator sends a tick's fix before its navigation sample.
     auto take_fixes = [&] {

@@ -31,6 +31,7 @@ int run(const adapter::ServiceOptions& options) {
 
   std::uint64_t demands = 0, bad_references = 0, unpaired = 0;
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
     for (const auto& n : nav.take_all()) nav_history.add(n);
     for (const msg::GuidanceReference& m : references.take_all()) {

@@ -47,6 +47,7 @@ int run(const adapter::ServiceOptions& options) {
   core::TimeNs phase_since_ns = 0, last_mission_report_ns = -1;
   std::string last_reason = "start";
   std::uint64_t ticks = 0, unpaired = 0;
+  bool stinger_known = false, said_waiting = false;
 
   auto apply_plans = [&] {
     for (const msg::PlannedPath& p : plans.take_all()) {
@@ -77,10 +78,25 @@ int run(const adapter::ServiceOptions& options) {
   };
 
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
     for (const auto& a : auv.take_all()) auv_history.add(a);
     for (const auto& s : stinger.take_all()) stinger_fraction = s.submerged_fraction();
     apply_plans();
+    if (!stinger_known) {
+      // The mission's first decision depends on the Stinger (down: an attempt is under way),
+      // so no step before its state is known; navigation samples meanwhile are dropped.
+      if (stinger.ever_received()) {
+        stinger_known = true;
+      } else {
+        if (!nav.take_all().empty() && !said_waiting) {
+          service.log("waiting for stinger/state before the first step");
+          said_waiting = true;
+        }
+        service.tick();
+        continue;
+      }
+    }
     for (const msg::NavState& n : nav.take_all()) {
       const core::TimeNs t = n.stamp_ns();
       // auv/state k comes from the tracker, which runs on the same nav/state k.

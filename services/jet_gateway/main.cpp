@@ -25,12 +25,14 @@ int run(const adapter::ServiceOptions& options) {
   const double stale_after_s = config.stack.gateway.stale_after_s;
 
   std::mutex bounds_mutex;
-  std::map<std::uint64_t, msg::DemandBounds> reference_bounds;  // by guidance/reference seq
+  // By the guidance/reference's stamp, which the demand made from it carries: unlike the
+  // writer's seq it stays unique when guidance restarts (a new writer counts from 1 again).
+  std::map<core::TimeNs, msg::DemandBounds> reference_bounds;
   auto reference_options = service.control_reader_options<msg::GuidanceReference>();
   reference_options.startup_timeout = std::chrono::nanoseconds(0);
   reference_options.on_sample = [&](const msg::GuidanceReference& r) {
     std::lock_guard<std::mutex> lock(bounds_mutex);
-    reference_bounds[r.seq()] = r.bounds();
+    reference_bounds[r.stamp_ns()] = r.bounds();
     while (reference_bounds.size() > 64) reference_bounds.erase(reference_bounds.begin());
   };
   dds::Subscriber<msg::GuidanceReference> references(
@@ -59,6 +61,7 @@ int run(const adapter::ServiceOptions& options) {
   service.log("TRIPPED: " + trip_reason + " (zero demand)");
 
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(10), &service.stop());
     for (const auto& m : mission.take_all()) mission_bounds = m.bounds();
     const std::vector<msg::ThrustDemand> fresh = demands.take_all();
@@ -67,7 +70,7 @@ int run(const adapter::ServiceOptions& options) {
       std::optional<msg::DemandBounds> bounds;
       {
         std::lock_guard<std::mutex> lock(bounds_mutex);
-        const auto it = reference_bounds.find(d.source_seq());
+        const auto it = reference_bounds.find(d.stamp_ns());
         if (it != reference_bounds.end()) bounds = it->second;
       }
       if (!bounds) bounds = mission_bounds;

@@ -33,6 +33,7 @@ int run(const adapter::ServiceOptions& options) {
   std::uint64_t samples = 0, rejected_jumps = 0, reinits = 0, no_fix = 0;
   double last_north = 0.0, last_east = 0.0;
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
     for (const msg::NavRaw& r : raw.take_all()) {
       ++samples;

@@ -39,6 +39,7 @@ int run(const adapter::ServiceOptions& options) {
     for (const auto& a : auv.take_all()) auv_history.add(a);
   };
   while (!service.stop().requested()) {
+    service.hold_if_trapped();
     service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
     drain();
     for (const msg::MissionState& m : mission.take_all()) {

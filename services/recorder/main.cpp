@@ -153,6 +153,7 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
   service.publish_health();
   auto next_flush = std::chrono::steady_clock::now();
   while (!service.stop().requested()) {
+    service.hold_if_trapped();  // the flush loop; the DDS threads go on writing
     service.stop().wait_for(std::chrono::milliseconds(100));
     if (std::chrono::steady_clock::now() >= next_flush) {
       next_flush = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);

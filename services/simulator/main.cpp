@@ -84,6 +84,8 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
 
   // Startup: every service of the stack up (their health reports), then discovery settles.
   if (so.wait_for_services > 0) {
+    log("waiting for the health reports of " + std::to_string(so.wait_for_services) +
+        " services on health");
     std::set<std::string> seen;
     while (!service.stop().requested() && static_cast<int>(seen.size()) < so.wait_for_services) {
       p.wait_for_data(std::chrono::milliseconds(50), &service.stop());
@@ -93,7 +95,11 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
     }
     log("all " + std::to_string(seen.size()) + " services up");
   }
-  nav_writer.wait_for_readers(1, adapter::seconds(30), &service.stop());
+  log("waiting for a reader of sim/nav_raw (nav_ingest)");
+  if (!nav_writer.wait_for_readers(1, adapter::seconds(30), &service.stop()) &&
+      !service.stop().requested()) {
+    log("no reader of sim/nav_raw within 30 s: starting anyway");
+  }
   std::this_thread::sleep_for(adapter::seconds(so.settle_s));
 
   const double dt = initial.sim_params.io_period_s;
@@ -112,6 +118,7 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
   bool neutral = false;
 
   while (!service.stop().requested()) {
+    service.hold_if_trapped();  // the world and the clock stop; DDS stays up
     const core::TimeNs now = simulator.now();
     // Tick k's outputs. Events first, acknowledged in sync mode, so that the chain sees the
     // fix and the Stinger of tick k when nav_raw k triggers it (as the lockstep runner does).

@@ -9,11 +9,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "cli/args.hpp"
 #include "dds/clock.hpp"
 #include "dds/domain.hpp"
+#include "dds/lossy_link.hpp"
 #include "dds/participant.hpp"
 #include "dds/stop_signal.hpp"
 #include "dds/subscriber.hpp"
@@ -84,14 +88,102 @@ void stop_child(Child& c, std::chrono::milliseconds grace) {
   c.running = false;
 }
 
+/// The recording part a restarted recorder writes: <record>.partN.mcap.
+std::string record_part(const std::string& record, int part) {
+  std::filesystem::path p(record);
+  const std::string ext = p.extension().string();
+  p.replace_extension();
+  return p.string() + ".part" + std::to_string(part) + (ext.empty() ? ".mcap" : ext);
+}
+
+/// After a disturbance - a service restarted, or the gateway tripped (its health's trips
+/// counter went up) - says whether the mission RESUMED (the gateway re-armed and the phase
+/// went on, or held for 3 s of stack time) or ABORTED to a safe state (the next phase is
+/// RETURN, SAFE_STOP, or the mission started over: a restarted guidance has lost the
+/// mission's state).
+class DisturbanceWatch {
+ public:
+  void disturbed(const std::string& what, core::TimeNs now, mission::Phase phase,
+                 std::uint32_t attempt) {
+    if (pending_) {
+      pending_->what += ", " + what;
+      return;
+    }
+    pending_ = Pending{what, now, phase, attempt};
+    say("DISTURBANCE at t=" + seconds_text(now) + " s in " + mission::phase_name(phase) + ": " +
+        what);
+  }
+  /// Health of the gateway (trips) and of the simulator (ticks with the jets neutral for want
+  /// of a keep-alive: the gateway itself stopped).
+  void health(const msg::Health& h, core::TimeNs now, mission::Phase phase, std::uint32_t attempt) {
+    const std::string service = h.service().to_string();
+    const bool gateway = service == "jet_gateway";
+    if (!gateway && service != "simulator") return;
+    std::uint64_t count = 0;
+    for (const auto& c : h.counters()) {
+      if (c.name() == (gateway ? "trips" : "neutral_ticks")) count = c.value();
+    }
+    std::uint64_t& seen = gateway ? gateway_trips_ : neutral_ticks_;
+    if (count < seen) seen = 0;  // a restarted service counts afresh
+    if (count > seen && phase != mission::Phase::kIdle) {
+      disturbed(gateway ? "jet_gateway tripped (zero demand)" : "jets neutral (no keep-alive)", now,
+                phase, attempt);
+    }
+    seen = count;
+    // Resumed: the gateway reports itself armed 3 s of stack time after the disturbance and
+    // the phase has not changed (a change is judged by phase_changed()).
+    if (gateway && pending_ && h.level() == msg::HEALTH_OK &&
+        h.stamp_ns() - pending_->since >= 3 * core::kNsPerSecond && phase == pending_->phase &&
+        attempt == pending_->attempt) {
+      say(std::string("MISSION RESUMED after ") + pending_->what + ": still " +
+          mission::phase_name(phase) + " (attempt " + std::to_string(attempt) + "), gateway armed");
+      pending_.reset();
+    }
+  }
+  void phase_changed(mission::Phase from, mission::Phase to, std::uint32_t attempt,
+                     const std::string& reason) {
+    if (!pending_) return;
+    using mission::Phase;
+    const bool started_over = to == Phase::kIdle || to == Phase::kTransit;
+    if (to == Phase::kReturn || to == Phase::kSafeStop || started_over) {
+      say(std::string("MISSION ABORTED to a safe state after ") + pending_->what + ": " +
+          mission::phase_name(from) + " -> " + mission::phase_name(to) + " (attempt " +
+          std::to_string(attempt) + "): " + reason +
+          (started_over ? " (the mission starts over)" : ""));
+    } else {
+      say(std::string("MISSION RESUMED after ") + pending_->what + ": " +
+          mission::phase_name(from) + " -> " + mission::phase_name(to) + " (attempt " +
+          std::to_string(attempt) + ")");
+    }
+    pending_.reset();
+  }
+
+ private:
+  struct Pending {
+    std::string what;
+    core::TimeNs since;
+    mission::Phase phase;
+    std::uint32_t attempt;
+  };
+  static std::string seconds_text(core::TimeNs t) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.1f", core::to_seconds(t));
+    return text;
+  }
+  std::optional<Pending> pending_;
+  std::uint64_t gateway_trips_ = 0;
+  std::uint64_t neutral_ticks_ = 0;
+};
+
 }  // namespace
 
 int stack_main(int argc, char** argv) {
   std::string scenario, record, preset, stack_config = adapter::default_stack_config_file(),
                                         qos = dds::default_qos_file();
-  double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0;
+  double time_warp = 1.0, max_wall_s = 0.0, duration_s = 0.0, startup_timeout_s = 0.0;
   int seed = 1, domain = dds::domain_id_from_env(0), rt_priority = 0;
-  bool sync = false, restart = false;
+  bool sync = false, restart = false, fault_injection = false;
+  std::string without, lossy_link;
   cli::ArgParser args("usv-stack",
                       "Runs a simulated recovery through the process stack: the eight services "
                       "on loopback DDS, the simulator as the clock.");
@@ -111,6 +203,19 @@ int stack_main(int argc, char** argv) {
               "run the services under SCHED_FIFO at this priority (as on the vessel); 0: normal",
               "N");
   args.flag("--restart", restart, "restart a service that dies (up to 3 times each)");
+  args.option("--without", without,
+              "start the stack without this service (e.g. controller): a missing upstream", "NAME");
+  args.option("--startup-timeout", startup_timeout_s,
+              "the services report an input that sent nothing for this long [s]; 0: their "
+              "default",
+              "SECONDS");
+  args.flag("--fault-injection", fault_injection,
+            "tests only: start the services with --fault-injection (SIGUSR1 holds a service's "
+            "compute loop until SIGUSR2)");
+  args.option("--lossy-link", lossy_link,
+              "emulate a lossy link between all participants: LOSS,DELAY_MS,JITTER_MS of "
+              "stack time (e.g. 0.1,20,20); UDP only, no shared memory (USV_LOSSY_LINK)",
+              "SPEC");
   args.option("--duration", duration_s,
               "stop after this much simulated time [s] (exit 0 unless the mission failed); 0: "
               "run to the outcome",
@@ -147,6 +252,10 @@ int stack_main(int argc, char** argv) {
   if (!preset.empty()) common.insert(common.end(), {"--preset", preset});
   if (!stack_config.empty()) common.insert(common.end(), {"--config", stack_config});
   if (sync) common.push_back("--sync");
+  if (fault_injection) common.push_back("--fault-injection");
+  if (startup_timeout_s > 0.0) {
+    common.insert(common.end(), {"--startup-timeout", std::to_string(startup_timeout_s)});
+  }
   if (rt_priority > 0) common.insert(common.end(), {"--rt-priority", std::to_string(rt_priority)});
   auto command = [&](const std::string& exe, std::vector<std::string> extra) {
     std::vector<std::string> a{(bin / exe).string()};
@@ -166,6 +275,32 @@ int stack_main(int argc, char** argv) {
        command("usv-simulator", {"--seed", std::to_string(seed), "--time-warp",
                                  std::to_string(time_warp), "--wait-for-services", "7"})},
   };
+  if (!without.empty()) {
+    const auto omitted = std::find_if(children.begin(), children.end(),
+                                      [&](const Child& c) { return c.name == without; });
+    if (omitted == children.end() || without == "simulator") {
+      std::cerr << "usv-stack: --without takes one of recorder, nav_ingest, auv_tracker, "
+                   "planner, guidance, controller, jet_gateway; not '"
+                << without << "'\n";
+      return 2;
+    }
+    children.erase(omitted);
+    children.back().argv.back() = std::to_string(children.size() - 1);  // --wait-for-services
+  }
+  if (!lossy_link.empty()) {
+    // Every participant of the stack (the services inherit the environment, and this
+    // launcher's own participant) reads it; delays are of stack time, so they shrink with the
+    // time warp (in sync mode they are applied as given, in wall time).
+    const double scale = sync ? 1.0 : 1.0 / time_warp;
+    const std::string spec = lossy_link + "," + std::to_string(scale);
+    try {
+      (void)dds::LossyLinkSpec::parse(spec);
+    } catch (const std::exception& e) {
+      std::cerr << "usv-stack: --lossy-link: " << e.what() << "\n";
+      return 2;
+    }
+    ::setenv(dds::LossyLinkSpec::kEnvironmentVariable, spec.c_str(), 1);
+  }
 
   auto& stop = dds::StopSignal::install();
   int exit_code = 0;
@@ -180,6 +315,9 @@ int stack_main(int argc, char** argv) {
     say("scenario " + scenario_name + ", seed " + std::to_string(seed) + ", " +
         (sync ? std::string("synchronous") : "time warp " + std::to_string(time_warp)) +
         ", domain " + std::to_string(domain) + ", recording " + record);
+    if (const auto link = dds::LossyLinkSpec::from_environment()) {
+      say("lossy link (UDP only, no shared memory): " + link->describe());
+    }
     for (Child& c : children) {
       c.pid = spawn(c.argv);
       c.running = c.pid > 0;
@@ -188,6 +326,7 @@ int stack_main(int argc, char** argv) {
 
     mission::Phase phase = mission::Phase::kIdle;
     std::uint32_t attempt = 0;
+    DisturbanceWatch watch;
     bool terminal = false, died = false;
     core::TimeNs terminal_at = 0;
     std::chrono::steady_clock::time_point terminal_wall, died_wall;
@@ -200,7 +339,10 @@ int stack_main(int argc, char** argv) {
         break;
       }
       participant.wait_for_data(50ms, &stop);
-      for (const msg::Health& h : health_reader.take_all()) health[h.service().to_string()] = h;
+      for (const msg::Health& h : health_reader.take_all()) {
+        health[h.service().to_string()] = h;
+        if (!terminal) watch.health(h, clock.now_ns(), phase, attempt);
+      }
       for (const msg::MissionState& m : mission.take_all()) {
         const mission::Phase p = adapter::from_msg(m.phase());
         if (p != phase || m.attempt() != attempt) {
@@ -209,6 +351,7 @@ int stack_main(int argc, char** argv) {
                         core::to_seconds(m.phase_since_ns()), mission::phase_name(phase),
                         mission::phase_name(p), m.attempt(), m.reason().c_str());
           say(line);
+          watch.phase_changed(phase, p, m.attempt(), m.reason().to_string());
           phase = p;
           attempt = m.attempt();
         }
@@ -227,10 +370,16 @@ int stack_main(int argc, char** argv) {
         say(c.name + " died unexpectedly (" + describe_status(status) + ")");
         if (restart && c.name != "simulator" && c.restarts < 3) {
           ++c.restarts;
+          if (c.name == "recorder") {
+            // Never overwrite what the dead recorder wrote: the next part goes to a new file.
+            c.argv.back() = record_part(record, c.restarts);
+            say("recording continues in " + c.argv.back());
+          }
           c.pid = spawn(c.argv);
           c.running = c.pid > 0;
           say("restarted " + c.name + " (pid " + std::to_string(c.pid) + ", restart " +
               std::to_string(c.restarts) + ")");
+          if (!terminal) watch.disturbed(c.name + " restarted", clock.now_ns(), phase, attempt);
         } else if (!died) {
           died = true;
           died_wall = std::chrono::steady_clock::now();

@@ -77,6 +77,17 @@ TEST_F(ScriptedMission, WaitsInIdleWithoutAnAuvFix) {
   EXPECT_TRUE(out.plan_requested);
 }
 
+TEST_F(ScriptedMission, StartingWithTheStingerDownAbortsToReturnAndRaisesIt) {
+  // A guidance restarted mid-attempt: the USV near the AUV with the Stinger in the water.
+  stinger_fraction_ = 0.6;
+  const auto out = step(20.0, 0.5, 0.0);
+  EXPECT_EQ(out.phase, Phase::kReturn);
+  ASSERT_TRUE(out.transition.has_value());
+  EXPECT_NE(out.transition->reason.find("Stinger down"), std::string::npos);
+  EXPECT_EQ(out.stinger, mission::StingerCommand::kRaise);
+  EXPECT_EQ(out.attempt, 0);
+}
+
 TEST_F(ScriptedMission, InitialPhaseUsesTheLawsOfEachPhaseAndItsBounds) {
   EXPECT_EQ(step(200, 0, 0).reference.law, control::ControlLaw::kTransit);
   const auto approach = step(80, 0, 0);

@@ -26,3 +26,29 @@ usv_test(test_jet_gateway SOURCES test_jet_gateway.cpp DEPS usv_stack_test_suppo
 add_dependencies(test_jet_gateway usv-jet-gateway)
 
 usv_test(test_convert SOURCES test_convert.cpp DEPS usv_adapter)
+
+# Fault injection mid-recovery (kill -9, SIGSTOP, the heartbeat trap), service by service.
+# Default run: a representative service per fault kind; the full matrix of the eight services
+# (about 15 min) under label long. Each prints its table.
+usv_test(test_stack_fault_matrix SOURCES test_stack_fault_matrix.cpp fault_analysis.cpp
+         DEPS usv_stack_test_support LABELS "integration;faults" TIMEOUT 600 RUN_SERIAL)
+add_dependencies(test_stack_fault_matrix usv-stack)
+add_test(NAME test_stack_fault_matrix_full COMMAND test_stack_fault_matrix
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_stack_fault_matrix_full PROPERTIES LABELS "long;faults" TIMEOUT 3600
+                     RUN_SERIAL TRUE ENVIRONMENT "USV_FAULT_MATRIX=full")
+
+# Startup with an upstream missing: each service alone, and the stack without one chain service.
+usv_test(test_stack_startup_missing SOURCES test_stack_startup_missing.cpp
+         DEPS usv_stack_test_support LABELS "integration;faults" TIMEOUT 400 RUN_SERIAL)
+add_dependencies(test_stack_startup_missing usv-stack)
+
+# A lossy link (10 % loss, 20 +- 20 ms): recovery rate next to the clean one. Two seeds in the
+# default run; 50 under label long (USV_LOSSY_RUNS=50, about 40 min).
+usv_test(test_stack_lossy_link SOURCES test_stack_lossy_link.cpp DEPS usv_stack_test_support
+         LABELS "integration;faults" TIMEOUT 900 RUN_SERIAL)
+add_dependencies(test_stack_lossy_link usv-stack)
+add_test(NAME test_stack_lossy_link_50 COMMAND test_stack_lossy_link
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_stack_lossy_link_50 PROPERTIES LABELS "long;faults" TIMEOUT 10800
+                     RUN_SERIAL TRUE ENVIRONMENT "USV_LOSSY_RUNS=50")

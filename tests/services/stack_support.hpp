@@ -48,8 +48,9 @@ inline std::vector<std::string> stack_command(const std::string& scenario,
 
 /// Checks that every jet/thrust_demand of a recording lies within the bounds of the phase it
 /// was made for: a fresh output (source_seq = control/thrust_demand seq) within the bounds
-/// of the guidance/reference that demand came from; a watchdog output (source_seq 0) within
-/// the bounds of the newest fresh one. Returns "" or the first violation.
+/// of the guidance/reference that demand came from (the reference of the demand's stamp); a
+/// watchdog output (source_seq 0) within the bounds of the newest fresh one. Holds across
+/// restarted services. Returns "" or the first violation.
 std::string demands_outside_bounds(const Recording& recording, std::size_t& checked);
 
 }  // namespace usv::test
