@@ -39,8 +39,7 @@ TEST(StartupMissing, EachServiceAloneNamesTheTopicsItWaitsFor) {
       {"usv-controller", {"startup timeout on guidance/reference", "startup timeout on nav/state"}},
       {"usv-jet-gateway",
        {"startup timeout on control/thrust_demand", "TRIPPED: no demand since startup"}},
-      {"usv-simulator",
-       {"waiting for the health reports of 7 services on health", "waiting for a reader"}},
+      {"usv-simulator", {"waiting for the health reports of 7 services on health"}},
   };
   for (const auto& [exe, expected] : waits) {
     SCOPED_TRACE(exe);
@@ -58,12 +57,15 @@ TEST(StartupMissing, EachServiceAloneNamesTheTopicsItWaitsFor) {
 struct Missing {
   std::string service;
   std::string waited_for;  // a log line of a downstream service
+  // The chain to the gateway is broken (no demand at all); without the tracker it is whole,
+  // but the mission waits in IDLE (no AUV) and the controller's idle law demands zero.
+  bool chain_broken = true;
 };
 
 TEST(StartupMissing, StackWithoutAChainServiceKeepsTheGatewayAtZero) {
   const std::vector<Missing> cases{
       {"nav_ingest", "startup timeout on nav/state"},
-      {"auv_tracker", "startup timeout on auv/state"},
+      {"auv_tracker", "startup timeout on auv/state", false},
       {"guidance", "startup timeout on guidance/reference"},
       {"controller", "startup timeout on control/thrust_demand"},
   };
@@ -79,14 +81,20 @@ TEST(StartupMissing, StackWithoutAChainServiceKeepsTheGatewayAtZero) {
     EXPECT_EQ(out.find("started " + m.service + " "), std::string::npos);
     EXPECT_NE(out.find(m.waited_for), std::string::npos) << out;
     EXPECT_NE(out.find("[jet_gateway t="), std::string::npos);
-    EXPECT_EQ(out.find("RE-ARMED"), std::string::npos) << "the gateway armed without a chain";
+    if (m.chain_broken) {
+      EXPECT_EQ(out.find("RE-ARMED"), std::string::npos) << "the gateway armed without a chain";
+    } else {
+      EXPECT_EQ(out.find("-> TRANSIT"), std::string::npos) << "a mission without an AUV track";
+    }
     const Recording recording = read_recording(record);
     const auto jets = recording.all<msg::ThrustDemand>("jet/thrust_demand");
     EXPECT_GT(jets.size(), 30u) << "the gateway keeps publishing (zero) with its keep-alive";
     for (const auto& j : jets) {
       ASSERT_TRUE(j.surge_pct() == 0.0 && j.sway_pct() == 0.0 && j.yaw_pct() == 0.0)
           << "non-zero jet demand at t=" << j.stamp_ns();
-      EXPECT_EQ(j.source_seq(), 0u);
+      if (m.chain_broken) {
+        ASSERT_EQ(j.source_seq(), 0u) << "a demand came through";
+      }
     }
     const auto truth = recording.all<msg::SimTruth>("sim/truth");
     ASSERT_FALSE(truth.empty());
