@@ -8,4 +8,6 @@ auv_pose_change: {shift_m: 3.0, heading_deg: 8.0}
 gateway: {stale_after_s: 0.25}
 keep_alive_timeout_s: 0.5
 health_period_s: 1.0
+# Outside sync mode a lost nav/state or auv/state must not stall the 10 Hz chain.
+async_input_wait_s: 0.03
 sync: {chain_timeout_s: 2.0, input_wait_s: 0.5, plan_wait_s: 2.0}

@@ -150,6 +150,15 @@ void Service::log(const std::string& text) {
   std::cout << "[" << name_ << " t=" << stamp << "] " << text << std::endl;
 }
 
+std::chrono::nanoseconds Service::input_wait() const {
+  if (options_.sync) return seconds(config_.stack.sync.input_wait_s);
+  double warp = 1.0;
+  if (const auto* simulated = dynamic_cast<const dds::SimulatedClock*>(clock_.get())) {
+    if (simulated->time_warp() > 0.0) warp = simulated->time_warp();
+  }
+  return seconds(config_.stack.async_input_wait_s / warp);
+}
+
 void Service::hold_if_trapped() {
   if (!options_.fault_injection || !g_compute_trapped.load()) return;
   log("FAULT INJECTION: compute loop held (SIGUSR1) until SIGUSR2; DDS threads keep running");

@@ -88,6 +88,11 @@ class Service {
   /// One line on stdout, prefixed with the service name and the stack time.
   void log(const std::string& text);
 
+  /// How long to wait for the matching input of a tick: sync.input_wait_s (wall) in sync
+  /// mode, where every sample arrives (reliable readers); otherwise async_input_wait_s of stack
+  /// time (wall time scaled by the time warp), since a lost sample never comes.
+  std::chrono::nanoseconds input_wait() const;
+
   /// Fault-injection hook (the "heartbeat trap" of the fault tests): when fault injection is
   /// enabled and SIGUSR1 has arrived, blocks the calling thread - the loop that computes the
   /// service's outputs - until SIGUSR2 (or a stop). The DDS threads keep running, so the

@@ -25,6 +25,9 @@ void declare(config::Schema& s, StackParams& p) {
            "simulated jets go neutral when the gateway's keep-alive is older than this");
   s.number("health_period_s", p.health_period_s, 1.0, {0.1, 60.0}, "s",
            "period of every service's health report");
+  s.number("async_input_wait_s", p.async_input_wait_s, 0.03, {0.0, 0.1}, "s",
+           "outside sync mode: stack time a service waits for the matching input of a tick "
+           "before it takes the newest older one (a lost sample must not stall the chain)");
   s.group("sync", p.sync, "synchronous simulation mode");
 }
 

@@ -30,6 +30,9 @@ struct StackParams {
   control::GatewayParams gateway;
   double keep_alive_timeout_s = 0.5;  // the jets go neutral without a keep-alive this long
   double health_period_s = 1.0;
+  // Outside sync mode: stack time a service waits for the matching input of a tick (then it
+  // takes the newest older one); short, so that one lost sample cannot stall the chain.
+  double async_input_wait_s = 0.03;
   SyncParams sync;
 };
 void declare(config::Schema& schema, StackParams& params);

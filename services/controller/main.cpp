@@ -49,7 +49,7 @@ int run(const adapter::ServiceOptions& options) {
             for (const auto& n : nav.take_all()) nav_history.add(n);
             return nav_history.at(t).has_value();
           },
-          adapter::seconds(config.stack.sync.input_wait_s));
+          service.input_wait());
       auto n = nav_history.at(t);
       if (!n) {
         ++unpaired;

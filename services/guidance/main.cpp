@@ -106,7 +106,7 @@ int run(const adapter::ServiceOptions& options) {
             for (const auto& a : auv.take_all()) auv_history.add(a);
             return auv_history.at(t).has_value();
           },
-          adapter::seconds(config.stack.sync.input_wait_s));
+          service.input_wait());
       for (const auto& s : stinger.take_all()) stinger_fraction = s.submerged_fraction();
       auto a = auv_history.at(t);
       if (!a) {
