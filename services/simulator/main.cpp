@@ -244,6 +244,10 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       }
     } else {
       next_wall += wall_tick;
+      // After a stall (the process stopped, the machine busy) go on from now rather than
+      // catch up at full speed: a burst of ticks the chain cannot follow is a fault of its own.
+      const auto wall_now = std::chrono::steady_clock::now();
+      if (wall_now > next_wall + wall_tick) next_wall = wall_now;
       std::this_thread::sleep_until(next_wall);
       for (const msg::ThrustDemand& d : demands.take_all()) demand = adapter::from_msg(d);
     }

@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "core/time.hpp"
 #include "fault_analysis.hpp"
@@ -240,8 +241,18 @@ Row run_fault(const std::string& service, Fault fault, double time_warp) {
   return row;
 }
 
+/// USV_FAULT_SERVICES=a,b: only these services (to rerun rows of the matrix).
+std::vector<std::string> services_for(const std::vector<std::string>& quick) {
+  const char* chosen = std::getenv("USV_FAULT_SERVICES");
+  if (chosen == nullptr || *chosen == '\0') return full_matrix() ? kAllServices : quick;
+  std::vector<std::string> list;
+  std::stringstream in(chosen);
+  for (std::string name; std::getline(in, name, ',');) list.push_back(name);
+  return list;
+}
+
 void run_matrix(Fault fault, const std::vector<std::string>& quick, double time_warp) {
-  const std::vector<std::string>& services = full_matrix() ? kAllServices : quick;
+  const std::vector<std::string> services = services_for(quick);
   std::vector<Row> rows;
   for (const std::string& service : services) {
     if (fault == Fault::kKill && service == "simulator") {
