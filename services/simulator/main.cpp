@@ -96,6 +96,8 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
 
   // Startup: every service of the stack up (their health reports), then discovery settles.
   if (so.wait_for_services > 0) {
+    log("waiting for the health reports of " + std::to_string(so.wait_for_services) +
+        " services on health");
     std::set<std::string> seen;
     while (!service.stop().requested() && static_cast<int>(seen.size()) < so.wait_for_services) {
       p.wait_for_data(std::chrono::milliseconds(50), &service.stop());
@@ -105,7 +107,11 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
     }
     log("all " + std::to_string(seen.size()) + " services up");
   }
-  nav_writer.wait_for_readers(1, adapter::seconds(30), &service.stop());
+  log("waiting for a reader of sim/nav_raw (nav_ingest)");
+  if (!nav_writer.wait_for_readers(1, adapter::seconds(30), &service.stop()) &&
+      !service.stop().requested()) {
+    log("no reader of sim/nav_raw within 30 s: starting anyway");
+  }
   std::this_thread::sleep_for(adapter::seconds(so.settle_s));
 
   const double dt = initial.sim_params.io_period_s;
@@ -124,6 +130,7 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
   bool neutral = false;
 
   while (!service.stop().requested()) {
+    service.hold_if_trapped();  // the world and the clock stop; DDS stays up
     const core::TimeNs now = simulator.now();
     // Tick k's outputs. Events first, acknowledged in sync mode, so that the chain sees the
     // fix and the Stinger of tick k when nav_raw k triggers it (as the lockstep runner does).
@@ -249,6 +256,10 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       }
     } else {
       next_wall += wall_tick;
+      // After a stall (the process stopped, the machine busy) go on from now rather than
+      // catch up at full speed: a burst of ticks the chain cannot follow is a fault of its own.
+      const auto wall_now = std::chrono::steady_clock::now();
+      if (wall_now > next_wall + wall_tick) next_wall = wall_now;
       std::this_thread::sleep_until(next_wall);
       for (const msg::ThrustDemand& d : demands.take_all()) demand = adapter::from_msg(d);
     }
