@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include "dds/domain.hpp"
 #include "dds/lossy_link.hpp"
@@ -49,6 +50,20 @@ Participant::Participant(const ParticipantOptions& options)
         options.security.identity.empty() ? name_ : options.security.identity;
     add_security_properties(options.security.dir, identity, qos.properties());
     secured_ = true;
+  }
+  // USV_DDS_TRANSPORT=udp: loopback UDP only, no shared memory. The launcher starts a service
+  // it restarts after a crash this way: in Fast DDS 2.9 a process killed with SIGKILL can
+  // leave its shared-memory port a zombie that the writers keep delivering to, so that the
+  // restarted reader (which reuses the port) never receives a sample (upstream issues
+  // eProsima/Fast-DDS#2811 and #5053). Over UDP the restarted process is reached afresh.
+  if (const char* transport = std::getenv("USV_DDS_TRANSPORT");
+      transport != nullptr && std::string(transport) == "udp") {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    udp->maxInitialPeersRange = 32;
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(udp);
+    qos.transport().use_builtin_transports = false;
   }
   if (const auto link = LossyLinkSpec::from_environment()) {
     // Tests of a lossy link: UDP through the link emulation only, no shared memory.

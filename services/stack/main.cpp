@@ -47,7 +47,9 @@ struct Child {
   bool running = false;
 };
 
-pid_t spawn(const std::vector<std::string>& argv) {
+/// Starts a service. `udp_only`: the service talks loopback UDP only (USV_DDS_TRANSPORT=udp,
+/// see dds/participant.cpp: a restart after a crash must not reuse a zombie shared-memory port).
+pid_t spawn(const std::vector<std::string>& argv, bool udp_only = false) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -55,6 +57,7 @@ pid_t spawn(const std::vector<std::string>& argv) {
   if (pid == 0) {
     // A service never outlives its launcher (a killed launcher takes the stack with it).
     prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (udp_only) ::setenv("USV_DDS_TRANSPORT", "udp", 1);
     execv(args[0], args.data());
     std::fprintf(stderr, "usv-stack: cannot run %s\n", args[0]);
     _exit(127);
@@ -386,7 +389,7 @@ int stack_main(int argc, char** argv) {
             c.argv.back() = record_part(record, c.restarts);
             say("recording continues in " + c.argv.back());
           }
-          c.pid = spawn(c.argv);
+          c.pid = spawn(c.argv, /*udp_only=*/true);
           c.running = c.pid > 0;
           say("restarted " + c.name + " (pid " + std::to_string(c.pid) + ", restart " +
               std::to_string(c.restarts) + ")");

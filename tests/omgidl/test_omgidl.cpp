@@ -163,7 +163,8 @@ TEST(OmgIdlFlatten, LongSequencesAreCountedButOnlyTheFirstElementsExported) {
                                           "waypoints[0].heading_rad",
                                           "waypoints[1].x_m",
                                           "waypoints[1].y_m",
-                                          "waypoints[1].heading_rad"};
+                                          "waypoints[1].heading_rad",
+                                          "dense_path.size"};  // no elements asked for
   EXPECT_EQ(columns, expected);
 }
 
