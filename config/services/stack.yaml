@@ -10,7 +10,11 @@ auv_pose_change: {shift_m: 3.0, heading_deg: 8.0}
 # 0.25 s + one 0.1 s tick of checking keeps the trip within 300 ms of the last fresh demand
 # (DESIGN.md section 5); healthy demands are 0.1 s old when applied.
 gateway: {stale_after_s: 0.25}
-keep_alive_timeout_s: 0.5
+# The jets' own watchdog, under the gateway. The simulated jets check once a tick, after the
+# chain's answer to it: a healthy gateway's newest output is 0 s old there (0.1 s when the
+# answer comes a tick late, 0.2 s when that one is also lost on a lossy link); a dead gateway's
+# last demand is applied for two ticks, then the jets idle: 0.3 s, within DESIGN.md section 5.
+keep_alive_timeout_s: 0.2
 health_period_s: 1.0
 # Outside sync mode a lost nav/state or auv/state must not stall the 10 Hz chain.
 async_input_wait_s: 0.03

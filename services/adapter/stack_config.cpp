@@ -31,8 +31,9 @@ void declare(config::Schema& s, StackParams& p) {
   s.group("input_gate", p.input_gate, "every reader: stamps too far ahead or behind the clock");
   s.group("auv_pose_change", p.auv_pose_change, "auv_tracker: pose-change flag");
   s.group("gateway", p.gateway, "jet_gateway: staleness of demands");
-  s.number("keep_alive_timeout_s", p.keep_alive_timeout_s, 0.5, {0.05, 10.0}, "s",
-           "simulated jets go neutral when the gateway's keep-alive is older than this");
+  s.number("keep_alive_timeout_s", p.keep_alive_timeout_s, 0.2, {0.05, 10.0}, "s",
+           "simulated jets go neutral when the gateway's newest output (keep-alive or demand) is "
+           "older than this");
   s.number("health_period_s", p.health_period_s, 1.0, {0.1, 60.0}, "s",
            "period of every service's health report");
   s.number("async_input_wait_s", p.async_input_wait_s, 0.03, {0.0, 0.1}, "s",

@@ -40,7 +40,7 @@ struct StackParams {
   InputGateParams input_gate;
   ingest::PoseChangeParams auv_pose_change;
   control::GatewayParams gateway;
-  double keep_alive_timeout_s = 0.5;  // the jets go neutral without a keep-alive this long
+  double keep_alive_timeout_s = 0.2;  // the jets go neutral without gateway output this long
   double health_period_s = 1.0;
   // Outside sync mode: stack time a service waits for the matching input of a tick (then it
   // takes the newest older one); short, so that one lost sample cannot stall the chain.

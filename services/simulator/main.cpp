@@ -201,17 +201,6 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       truth_writer.publish(t);
     }
     {
-      const sim::JetState jets = simulator.jets();
-      msg::JetStatus j;
-      j.stamp_ns(now);
-      j.port(feedback(jets, 0));
-      j.starboard(feedback(jets, 1));
-      j.armed(!neutral);
-      j.tripped(neutral);
-      j.reason(neutral ? "no keep-alive: jets neutral" : "");
-      jet_status_writer.publish(j);
-    }
-    {
       msg::SimClock c;
       c.stamp_ns(now);
       c.time_warp(options.sync ? 0.0 : so.time_warp);
@@ -247,6 +236,7 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
         p.wait_for_data(std::chrono::milliseconds(5), &service.stop());
         for (const msg::ThrustDemand& d : demands.take_all()) {
           demand = adapter::from_msg(d);
+          last_keep_alive_ns = std::max(last_keep_alive_ns, d.stamp_ns());
           if (d.source_seq() != 0 && d.stamp_ns() >= now) have_fresh = true;
         }
         if (have_fresh) break;
@@ -261,12 +251,18 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       const auto wall_now = std::chrono::steady_clock::now();
       if (wall_now > next_wall + wall_tick) next_wall = wall_now;
       std::this_thread::sleep_until(next_wall);
-      for (const msg::ThrustDemand& d : demands.take_all()) demand = adapter::from_msg(d);
+      for (const msg::ThrustDemand& d : demands.take_all()) {
+        demand = adapter::from_msg(d);
+        last_keep_alive_ns = std::max(last_keep_alive_ns, d.stamp_ns());
+      }
     }
     for (const msg::KeepAlive& k : keep_alives.take_all()) {
       last_keep_alive_ns = std::max(last_keep_alive_ns, k.stamp_ns());
     }
     // The jets fall back to neutral without the keep-alive (as /hamjet/vehicle_keep_alive).
+    // Both of the gateway's outputs of a tick prove it alive (they leave the same loop), so one
+    // lost datagram of a lossy link does not idle the jets; a dead gateway idles them within
+    // keep_alive_timeout_s plus one tick.
     const bool neutral_now =
         last_keep_alive_ns < 0 || now - last_keep_alive_ns > keep_alive_timeout;
     if (neutral_now != neutral) {
@@ -274,6 +270,19 @@ int run(const adapter::ServiceOptions& options, const SimOptions& so) {
       neutral = neutral_now;
     }
     if (neutral) ++neutral_ticks;
+    {
+      // The jets as they are from now on: stamped with the time from which the step applies
+      // them, so a dead gateway's trip shows in jet/status when it acts.
+      const sim::JetState jets = simulator.jets();
+      msg::JetStatus j;
+      j.stamp_ns(now);
+      j.port(feedback(jets, 0));
+      j.starboard(feedback(jets, 1));
+      j.armed(!neutral);
+      j.tripped(neutral);
+      j.reason(neutral ? "no keep-alive: jets neutral" : "");
+      jet_status_writer.publish(j);
+    }
     sim::StingerCommand command = sim::StingerCommand::kNone;
     for (const msg::StingerCommand& c : stinger_commands.take_all()) {
       command = adapter::to_sim(c.request());

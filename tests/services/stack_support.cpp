@@ -1,5 +1,7 @@
 #include "stack_support.hpp"
 
+#include <optional>
+
 #include "adapter/convert.hpp"
 #include "core/time.hpp"
 
@@ -18,8 +20,10 @@ std::string demands_outside_bounds(const Recording& recording, std::size_t& chec
   for (const auto& r : recording.all<msg::GuidanceReference>("guidance/reference")) {
     references[r.stamp_ns()] = r;
   }
-  // Arrival at the recorder is ordered per topic only: allow a little slack between topics.
-  constexpr std::uint64_t kSlackNs = 50'000'000;
+  // Arrival at the recorder is ordered per topic only, and over a lossy link a reliable
+  // sample the recorder first missed arrives a heartbeat later: allow slack between topics.
+  // It stays well below the time a restarted writer needs to count to the same seq again.
+  constexpr std::uint64_t kSlackNs = 500'000'000;
   auto control_for =
       [&](const adapter::Logged<msg::ThrustDemand>& jet) -> const msg::ThrustDemand* {
     const auto c = control.find(jet.sample.source_seq());
@@ -30,26 +34,56 @@ std::string demands_outside_bounds(const Recording& recording, std::size_t& chec
     }
     return best;
   };
+  auto is_zero = [](const msg::ThrustDemand& d) {
+    return d.surge_pct() == 0.0 && d.sway_pct() == 0.0 && d.yaw_pct() == 0.0;
+  };
+  auto same_demand = [](const msg::ThrustDemand& a, const msg::ThrustDemand& b) {
+    return a.surge_pct() == b.surge_pct() && a.sway_pct() == b.sway_pct() &&
+           a.yaw_pct() == b.yaw_pct();
+  };
   checked = 0;
-  std::optional<msg::DemandBounds> current;
+  // The gateway's newest output made from a fresh demand. An output without a fresh demand
+  // (source_seq 0) may only repeat it (the held demand) or be zero: it is checked by that
+  // rule, and the fresh output it repeats by the bounds of its phase. The recorder reads the
+  // best-effort control path like any reader, so over a lossy link it can miss outputs: after
+  // a gap in the gateway's seq the held demand is unknown until the next fresh output (those
+  // holds are not counted as checked). A new gateway writer (seq from 1 again) starts with none.
+  enum class Held { kNone, kKnown, kUnknown };
+  Held held = Held::kNone;
+  std::optional<msg::ThrustDemand> last_fresh_output;
+  std::uint64_t previous_seq = 0;
   for (const auto& logged_jet : recording.logged<msg::ThrustDemand>("jet/thrust_demand")) {
     const msg::ThrustDemand& jet = logged_jet.sample;
-    if (jet.source_seq() != 0) {
-      const msg::ThrustDemand* c = control_for(logged_jet);
-      if (c == nullptr) continue;  // its input was not recorded (start or end)
-      const auto r = references.find(c->stamp_ns());
-      if (r == references.end()) continue;
-      current = r->second.bounds();
+    if (previous_seq == 0 || jet.seq() <= previous_seq) {
+      // A gateway writer's first recorded output: from its start only if it is seq 1.
+      held = jet.seq() == 1 ? Held::kNone : Held::kUnknown;
+    } else if (jet.seq() != previous_seq + 1) {
+      held = Held::kUnknown;
     }
-    if (!current) {
-      // Before any fresh demand only zero may go out.
-      if (jet.surge_pct() != 0.0 || jet.sway_pct() != 0.0 || jet.yaw_pct() != 0.0) {
+    previous_seq = jet.seq();
+    if (jet.source_seq() == 0) {
+      if (is_zero(jet)) {
+        ++checked;
+        continue;
+      }
+      if (held == Held::kUnknown) continue;
+      if (held == Held::kNone) {
         return "non-zero demand before any fresh demand at " + std::to_string(jet.stamp_ns());
+      }
+      if (!same_demand(jet, *last_fresh_output)) {
+        return "jet/thrust_demand seq " + std::to_string(jet.seq()) +
+               " without a fresh demand is neither zero nor the held demand";
       }
       ++checked;
       continue;
     }
-    if (!adapter::within(*current, jet)) {
+    held = Held::kKnown;
+    last_fresh_output = jet;
+    const msg::ThrustDemand* c = control_for(logged_jet);
+    if (c == nullptr) continue;  // its input was not recorded (start or end)
+    const auto r = references.find(c->stamp_ns());
+    if (r == references.end()) continue;
+    if (!adapter::within(r->second.bounds(), jet)) {
       return "jet/thrust_demand seq " + std::to_string(jet.seq()) + " (" +
              std::to_string(jet.surge_pct()) + ", " + std::to_string(jet.sway_pct()) + ", " +
              std::to_string(jet.yaw_pct()) + ") outside the phase bounds";

@@ -99,7 +99,7 @@ std::uint64_t wall_now_ns() {
 }
 
 constexpr double kStaleAfterS = 0.25;       // config/services/stack.yaml gateway.stale_after_s
-constexpr double kKeepAliveTimeoutS = 0.5;  // ... keep_alive_timeout_s (the jets)
+constexpr double kKeepAliveTimeoutS = 0.2;  // ... keep_alive_timeout_s (the jets)
 
 Row run_fault(const std::string& service, Fault fault, double time_warp) {
   SCOPED_TRACE(service + " / " + fault_name(fault));
@@ -226,7 +226,9 @@ Row run_fault(const std::string& service, Fault fault, double time_warp) {
         continue;
       }
       row.zero = "jets neutral " + format_s(*effect.jets_neutral_after_s) + " (keep-alive)";
-      EXPECT_LE(*effect.jets_neutral_after_s, kKeepAliveTimeoutS + 0.2 + 1e-9);
+      // The jets check once a tick (0.1 s): the timeout and up to one tick.
+      EXPECT_LE(*effect.jets_neutral_after_s, kKeepAliveTimeoutS + 0.1 + 1e-9);
+      EXPECT_LE(*effect.jets_neutral_after_s, 0.3 + 1e-9);
     } else {
       if (!effect.zero_after_s) {
         ADD_FAILURE() << "no zero demand after the fresh ones stopped";

@@ -10,6 +10,6 @@ auv_pose_change: {shift_m: 3.0, heading_deg: 8.0}
 # 0.25 s + one 0.1 s tick of checking keeps the trip within 300 ms of the last fresh demand
 # (DESIGN.md section 5); healthy demands are 0.1 s old when applied.
 gateway: {stale_after_s: 0.25}
-keep_alive_timeout_s: 0.5
+keep_alive_timeout_s: 0.2
 health_period_s: 1.0
 sync: {chain_timeout_s: 2.0, input_wait_s: 0.5, plan_wait_s: 2.0}
