@@ -9,13 +9,6 @@ namespace {
 
 constexpr int kMaxIterations = 40;
 
-// The least-squares step of eq. 2.5 is solved on 3 x 3 systems whose switched-off rows and
-// columns are zero, with fixed sizes: the storage stays on the stack (no allocation per tick)
-// and the results are those of the dynamic-size MatrixXd solve, bit for bit.
-using SmallMatrix = Eigen::Matrix3d;
-using SmallVector = Eigen::Vector3d;
-using SmallDecomposition = Eigen::CompleteOrthogonalDecomposition<SmallMatrix>;
-
 double residual_norm(const model::HydroModel& model, const Vector3& demand, const Vector3& ref,
                      const std::array<bool, 3>& rows) {
   const Vector3 r = ref - model.thrust(demand);
@@ -24,6 +17,72 @@ double residual_norm(const model::HydroModel& model, const Vector3& demand, cons
     if (rows[i]) sum += r[i] * r[i];
   }
   return sum;
+}
+
+// The least-squares step of eq. 2.5: min |J_s step - r| over the free demands s, matching the
+// rows in use. It is solved by the normal equations (J_s^T J_s) step = J_s^T r, with the
+// switched-off rows and columns of J zeroed and a unit diagonal standing in for each held
+// demand (whose step is then zero): one fixed-size 3 x 3 Cholesky factorisation on the stack.
+// The Jacobian of f is well conditioned (its diagonal k0, k2, k5 terms dominate), so squaring
+// its condition number costs nothing that the Gauss-Newton iteration does not correct anyway.
+// Should a free column be (nearly) dependent on the others (not with tables 2.2/2.3, but a
+// vessel file may set a gain to zero), the minimum-norm solution of the complete orthogonal
+// decomposition is used instead.
+Vector3 least_squares_step(const model::Matrix3& jacobian, const Vector3& residual,
+                           const std::array<bool, 3>& rows, const std::array<bool, 3>& free) {
+  const Vector3 row_mask(rows[0] ? 1.0 : 0.0, rows[1] ? 1.0 : 0.0, rows[2] ? 1.0 : 0.0);
+  const Vector3 free_mask(free[0] ? 1.0 : 0.0, free[1] ? 1.0 : 0.0, free[2] ? 1.0 : 0.0);
+  const model::Matrix3 masked = row_mask.asDiagonal() * jacobian * free_mask.asDiagonal();
+  const Vector3 masked_residual = row_mask.cwiseProduct(residual);
+  model::Matrix3 normal = masked.transpose() * masked;
+  normal.diagonal() += Vector3::Ones() - free_mask;
+  const Eigen::LLT<model::Matrix3> cholesky(normal);
+  // A pivot that keeps less than 1e-10 of its column's squared norm: a dependent column.
+  const Vector3 pivots = cholesky.matrixLLT().diagonal().cwiseAbs2();
+  if (cholesky.info() != Eigen::Success ||
+      (pivots.array() <= 1e-10 * normal.diagonal().array()).any()) {
+    return Eigen::CompleteOrthogonalDecomposition<model::Matrix3>(masked).solve(masked_residual);
+  }
+  return cholesky.solve(masked.transpose() * masked_residual);
+}
+
+// The root d of k_lin d + k_quad |d| d = target, a strictly increasing function of d when
+// k_lin > 0 and k_quad >= 0: sgn(t) 2|t| / (k_lin + sqrt(k_lin^2 + 4 k_quad |t|)), the
+// quadratic formula in the form without cancellation.
+double invert_odd_quadratic(double k_lin, double k_quad, double target) {
+  const double t = std::abs(target);
+  const double d = 2.0 * t / (k_lin + std::sqrt(k_lin * k_lin + 4.0 * k_quad * t));
+  return target < 0.0 ? -d : d;
+}
+
+// The surge-yaw allocation (section 2.1.1, y_d = 0) in closed form where it has one. With
+// y_d = 0, eq. 2.2/2.3 give X = k0 x + k1 |x| x (x = k9 x_d for x_d >= 0, else x_d) and
+// N = k5 n_d + k6 |n_d| n_d + k7 x. X depends on x_d alone, so the x_d matching X_ref, clamped
+// to its bounds, minimises the X residual whatever n_d is; when the n_d that then zeroes the N
+// residual lies within its bounds, the pair is the unique minimiser of eq. 2.5, the point the
+// Gauss-Newton iteration below converges to. Otherwise (n_d saturates and the two residuals
+// trade off through k7), or with gains for which f is not monotone, it returns false and the
+// iteration decides.
+bool surge_yaw_closed_form(const model::HydroParams& p, const Vector3& force_ref,
+                           const Vector3& lower, const Vector3& upper, Vector3& demand) {
+  if (!(p.k0 > 0.0 && p.k1 >= 0.0 && p.k5 > 0.0 && p.k6 >= 0.0 && p.k9 > 0.0)) return false;
+  const double x_scaled = invert_odd_quadratic(p.k0, p.k1, force_ref.x());
+  const double x_d = std::clamp(x_scaled >= 0.0 ? x_scaled / p.k9 : x_scaled, lower.x(), upper.x());
+  const double x = x_d >= 0.0 ? p.k9 * x_d : x_d;
+  const double k7 = x_d >= 0.0 ? p.k7_pos : p.k7_neg;
+  const double n_d = invert_odd_quadratic(p.k5, p.k6, force_ref.z() - k7 * x);
+  if (n_d < lower.z() || n_d > upper.z()) return false;
+  demand = Vector3(x_d, 0.0, n_d);
+  return true;
+}
+
+void mark_saturated(const Vector3& demand, const Vector3& lower, const Vector3& upper,
+                    const std::array<bool, 3>& usable, AllocationResult& result) {
+  for (int col = 0; col < 3; ++col) {
+    if (usable[col] && (demand[col] >= upper[col] - 1e-9 || demand[col] <= lower[col] + 1e-9)) {
+      result.saturated = true;
+    }
+  }
 }
 
 }  // namespace
@@ -40,6 +99,13 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
 
   AllocationResult result;
   Vector3 demand = Vector3::Zero();
+  if (mode == AllocationMode::kSurgeYaw &&
+      surge_yaw_closed_form(model.params(), force_ref, lower, upper, demand)) {
+    result.demand_pct = demand;
+    result.force = model.thrust(demand);
+    mark_saturated(demand, lower, upper, usable, result);
+    return result;  // iterations 0: no iteration needed
+  }
   double cost = residual_norm(model, demand, force_ref, rows);
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
     result.iterations = iteration + 1;
@@ -48,21 +114,8 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
     // Active set: demands on a bound whose unconstrained step would push them further out.
     std::array<bool, 3> free = usable;
     Vector3 step = Vector3::Zero();
-    SmallDecomposition decomposition;
     for (int pass = 0; pass < 3; ++pass) {
-      SmallMatrix j;
-      j.setZero();
-      SmallVector r;
-      r.setZero();
-      for (int row = 0; row < 3; ++row) {
-        if (!rows[row]) continue;
-        r[row] = residual[row];
-        for (int col = 0; col < 3; ++col) {
-          if (free[col]) j(row, col) = jacobian(row, col);
-        }
-      }
-      const SmallVector solved = decomposition.compute(j).solve(r);
-      step = Vector3(solved[0], solved[1], solved[2]);
+      step = least_squares_step(jacobian, residual, rows, free);
       bool changed = false;
       for (int col = 0; col < 3; ++col) {
         if (!free[col]) continue;
@@ -97,11 +150,7 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
   }
   result.demand_pct = demand;
   result.force = model.thrust(demand);
-  for (int col = 0; col < 3; ++col) {
-    if (usable[col] && (demand[col] >= upper[col] - 1e-9 || demand[col] <= lower[col] + 1e-9)) {
-      result.saturated = true;
-    }
-  }
+  mark_saturated(demand, lower, upper, usable, result);
   return result;
 }
 

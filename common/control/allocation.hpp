@@ -16,11 +16,13 @@ struct AllocationResult {
   Vector3 demand_pct = Vector3::Zero();
   Vector3 force = Vector3::Zero();  // f(demand_pct), what the model says the demand gives
   bool saturated = false;           // a demand sits on its bound
-  int iterations = 0;
+  int iterations = 0;               // Gauss-Newton iterations; 0 when solved in closed form
 };
 
 /// Bounded Gauss-Newton with an active set: a demand that hits its bound while the step still
-/// pushes outward is held there and the remaining demands are solved for the rest.
+/// pushes outward is held there and the remaining demands are solved for the rest. In
+/// kSurgeYaw mode the minimiser is computed in closed form whenever the yaw demand it needs is
+/// within its bounds (the same point the iteration converges to, see allocation.cpp).
 AllocationResult allocate(const model::HydroModel& model, const Vector3& force_ref,
                           const DemandLimits& limits, AllocationMode mode);
 

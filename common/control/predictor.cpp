@@ -22,24 +22,33 @@ StatePredictor::StatePredictor(const PredictorParams& params) : params_(params) 
   reset();
 }
 
-void StatePredictor::reset() { sent_.assign(static_cast<std::size_t>(steps_), Vector3::Zero()); }
+void StatePredictor::reset() {
+  sent_.assign(static_cast<std::size_t>(steps_), Vector3::Zero());
+  oldest_ = 0;
+}
 
 void StatePredictor::record(const Vector3& demand_pct) {
   if (steps_ == 0) return;
-  sent_.push_back(demand_pct);
-  sent_.pop_front();
+  // The newest demand replaces the oldest, and the next one becomes the oldest (no allocation).
+  sent_[oldest_] = demand_pct;
+  oldest_ = (oldest_ + 1) % sent_.size();
 }
 
 VesselState StatePredictor::predict(const VesselState& measured,
                                     const model::HydroModel& model) const {
   VesselState state = measured;
   const double dt = params_.step_s;
-  for (const Vector3& demand : sent_) {
+  // sin/cos of the predicted heading: computed once, then turned by each step's dt r
+  // (core::sincos_add, exact to rounding).
+  core::SinCos heading = core::sincos(state.eta.psi_rad);
+  for (std::size_t i = 0; i < sent_.size(); ++i) {
+    const Vector3& demand = sent_[(oldest_ + i) % sent_.size()];  // oldest first
     const Vector3 nu = state.nu;
     const double psi = state.eta.psi_rad;
-    state.eta.x_m += dt * (std::cos(psi) * nu.x() - std::sin(psi) * nu.y());
-    state.eta.y_m += dt * (std::sin(psi) * nu.x() + std::cos(psi) * nu.y());
+    state.eta.x_m += dt * (heading.cos * nu.x() - heading.sin * nu.y());
+    state.eta.y_m += dt * (heading.sin * nu.x() + heading.cos * nu.y());
     state.eta.psi_rad = core::ssa(psi + dt * nu.z());
+    heading = core::sincos_add(heading, dt * nu.z());
     const Vector3 hydro = model.coriolis_matrix(nu) * nu + model.damping_matrix(nu) * nu;
     state.nu = nu + dt * model.mass_inverse() *
                         (params_.alpha_thrust * model.thrust(demand) - params_.alpha_hydro * hydro);

@@ -6,7 +6,7 @@
 // alpha = [1, 1] is a perfect model; the thesis simulates an imperfect one with [0.7, 1.4].
 // tau_k are the demands already sent that will act during the delay: the predictor keeps the
 // last N of them (N = delay / dt), so the controller acts on the state its demand will meet.
-#include <deque>
+#include <vector>
 
 #include "config/schema.hpp"
 #include "control/types.hpp"
@@ -37,7 +37,8 @@ class StatePredictor {
  private:
   PredictorParams params_;
   int steps_ = 0;
-  std::deque<Vector3> sent_;  // oldest first, exactly steps_ entries
+  std::vector<Vector3> sent_;  // ring of exactly steps_ entries, the oldest at oldest_
+  std::size_t oldest_ = 0;
 };
 
 }  // namespace usv::control

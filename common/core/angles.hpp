@@ -17,4 +17,30 @@ inline double ssa(double angle_rad) {
   return wrapped - kPi;
 }
 
+/// The sine and cosine of one angle.
+struct SinCos {
+  double sin;
+  double cos;
+};
+inline SinCos sincos(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
+
+/// sin and cos of (angle + delta) from those of the angle, by the angle-sum rule. For the
+/// small turns of one integration step (|delta| <= 0.05 rad) sin(delta) and cos(delta) come
+/// from their Taylor series, whose remainder (< 1e-17) is below the rounding of a double: the
+/// result agrees with std::sin / std::cos of (angle + delta) to a few ulp, at a fraction of
+/// their cost. Larger deltas use std::sin / std::cos.
+inline SinCos sincos_add(const SinCos& angle, double delta_rad) {
+  double sin_delta = 0.0, cos_delta = 1.0;
+  if (std::abs(delta_rad) <= 0.05) {
+    const double d2 = delta_rad * delta_rad;
+    sin_delta = delta_rad * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040))));
+    cos_delta = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320))));
+  } else {
+    sin_delta = std::sin(delta_rad);
+    cos_delta = std::cos(delta_rad);
+  }
+  return {angle.sin * cos_delta + angle.cos * sin_delta,
+          angle.cos * cos_delta - angle.sin * sin_delta};
+}
+
 }  // namespace usv::core

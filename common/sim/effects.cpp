@@ -27,13 +27,15 @@ ActuatorDelay::ActuatorDelay(const ActuatorDelayParams& params, double io_period
 
 void ActuatorDelay::reset(const Vector3& demand_pct) {
   queue_.assign(static_cast<std::size_t>(delay_ticks_) + 1, demand_pct);
+  front_ = 0;
 }
 
 Vector3 ActuatorDelay::push(const Vector3& sent_pct) {
   // Section 3.1.2: append the new demand to the 3 x (N+1) queue, pop the first as in effect.
-  queue_.push_back(sent_pct);
-  const Vector3 in_effect = queue_.front();
-  queue_.pop_front();
+  // In the ring the appended demand takes the popped one's slot, which becomes the back.
+  const Vector3 in_effect = queue_[front_];
+  queue_[front_] = sent_pct;
+  front_ = (front_ + 1) % queue_.size();
   return in_effect;
 }
 
@@ -141,7 +143,8 @@ WaveForce::WaveForce(const WaveParams& params, double step_s, std::uint64_t seed
 }
 
 void WaveForce::reset() {
-  random_ = make_stream(seed_, RandomStreamId::kWaves);
+  random_ =
+      core::SplitMix64(core::mix_seed(seed_, static_cast<std::uint64_t>(RandomStreamId::kWaves)));
   for (int i = 0; i < 3; ++i) {
     filter_[i].x1 = filter_[i].x2 = filter_[i].y1 = filter_[i].y2 = 0.0;
     drift_[i] = 0.0;
@@ -151,17 +154,20 @@ void WaveForce::reset() {
 }
 
 Vector3 WaveForce::step() {
+  // Six normal draws per internal step, the simulator's highest-rate noise: the ziggurat
+  // normal on SplitMix64 (the same N(0, 1) as RandomStream::normal(), at a fraction of the
+  // cost of Box-Muller on mt19937_64).
   for (int i = 0; i < 3; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     Biquad& f = filter_[i];
-    const double w1 = white_scale_ * random_.normal();
+    const double w1 = white_scale_ * core::normal_ziggurat(random_);
     const double y = f.b0 * (w1 - f.x2) - f.a1 * f.y1 - f.a2 * f.y2;
     f.x2 = f.x1;
     f.x1 = w1;
     f.y2 = f.y1;
     f.y1 = y;
     // Drift d = w_2 / s, Tustin: d_k = d_{k-1} + T/2 (w_k + w_{k-1}); w_2 of intensity q.
-    const double w2 = drift_scale_[i] * random_.normal();
+    const double w2 = drift_scale_[i] * core::normal_ziggurat(random_);
     drift_[i] += 0.5 * step_s_ * (w2 + drift_input_[i]);
     drift_input_[i] = w2;
     drift_[i] = std::clamp(drift_[i], -params_.drift_limit[k], params_.drift_limit[k]);
@@ -170,9 +176,13 @@ Vector3 WaveForce::step() {
   return force_ned_;
 }
 
-Vector3 WaveForce::body_force(double psi_rad) const {
-  // Eq. 3.7: tau_wave^b = R_n^b [..], R_n^b = R(psi)^T (yaw passes unchanged).
-  return model::rotation(psi_rad).transpose() * force_ned_;
+Vector3 WaveForce::body_force(double psi_rad) const { return body_force(core::sincos(psi_rad)); }
+
+Vector3 WaveForce::body_force(const core::SinCos& heading) const {
+  // Eq. 3.7: tau_wave^b = R_n^b [..], R_n^b = R(psi)^T (yaw passes unchanged), written out.
+  const double c = heading.cos, s = heading.sin;
+  return Vector3(c * force_ned_.x() + s * force_ned_.y(), -s * force_ned_.x() + c * force_ned_.y(),
+                 force_ned_.z());
 }
 
 // ----- world_force ----------------------------------------------------------------------------
@@ -199,7 +209,10 @@ void WorldForce::reset() {
   random_ = make_stream(seed_, RandomStreamId::kGusts);
   gust_N_ = 0.0;
   gust_direction_rad_ = 0.0;
+  update_direction();
 }
+
+void WorldForce::update_direction() { direction_ = core::sincos(direction_rad()); }
 
 void WorldForce::step() {
   if (!params_.gusts) return;
@@ -210,6 +223,7 @@ void WorldForce::step() {
   gust_N_ = a * gust_N_ + params_.gust_std_N * b * random_.normal();
   gust_direction_rad_ = a * gust_direction_rad_ +
                         core::deg2rad(params_.gust_direction_std_deg) * b * random_.normal();
+  update_direction();
 }
 
 double WorldForce::magnitude_N() const { return std::max(0.0, params_.force_N + gust_N_); }
@@ -217,11 +231,15 @@ double WorldForce::direction_rad() const {
   return core::deg2rad(params_.direction_deg) + gust_direction_rad_;
 }
 
-Vector3 WorldForce::body_force(double psi_rad) const {
-  // Eq. 3.8: [F cos(alpha - psi), F sin(alpha - psi), 0].
+Vector3 WorldForce::body_force(double psi_rad) const { return body_force(core::sincos(psi_rad)); }
+
+Vector3 WorldForce::body_force(const core::SinCos& heading) const {
+  // Eq. 3.8: [F cos(alpha - psi), F sin(alpha - psi), 0], by the angle-difference rule from
+  // the trig of alpha (kept while alpha is unchanged) and of psi (the simulator's, per step).
   const double f = magnitude_N();
-  const double relative = direction_rad() - psi_rad;
-  return Vector3(f * std::cos(relative), f * std::sin(relative), 0.0);
+  const double cos_relative = direction_.cos * heading.cos + direction_.sin * heading.sin;
+  const double sin_relative = direction_.sin * heading.cos - direction_.cos * heading.sin;
+  return Vector3(f * cos_relative, f * sin_relative, 0.0);
 }
 
 // ----- current --------------------------------------------------------------------------------

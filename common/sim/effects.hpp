@@ -16,10 +16,10 @@
 //   stinger_asymmetry   section 2.3.1: a skewed Stinger turns the USV when it reverses.
 //   inertia_mismatch    the true m and I_z of eq. 2.1 differ from the model's.
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include "config/schema.hpp"
+#include "core/angles.hpp"
 #include "core/random.hpp"
 #include "model/vessel_model.hpp"
 
@@ -49,7 +49,9 @@ void declare(config::Schema& schema, ActuatorDelayParams& params);
 
 /// The demand queue of section 3.1.2. The queue holds N+1 entries (N = round(delay / io
 /// period)); each tick the new demand is appended and the front is popped as the demand in
-/// effect, so a demand appears at the actuator exactly N+1 ticks after it was sent.
+/// effect, so a demand appears at the actuator exactly N+1 ticks after it was sent. Stored as
+/// a ring of N+1 entries (the slot popped is the one the new demand fills): no allocation
+/// per tick.
 class ActuatorDelay {
  public:
   ActuatorDelay() = default;
@@ -61,8 +63,9 @@ class ActuatorDelay {
   int delay_ticks() const { return delay_ticks_; }
 
  private:
-  int delay_ticks_ = 0;  // N
-  std::deque<Vector3> queue_;
+  int delay_ticks_ = 0;         // N
+  std::vector<Vector3> queue_;  // ring of N+1 entries, the front at front_
+  std::size_t front_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -159,6 +162,8 @@ class WaveForce {
   Vector3 step();
   /// Eq. 3.7: the current force rotated into BODY at heading psi.
   Vector3 body_force(double psi_rad) const;
+  /// The same from the heading's sine and cosine (the simulator has them for the step).
+  Vector3 body_force(const core::SinCos& heading) const;
   const Vector3& ned_force() const { return force_ned_; }
 
  private:
@@ -169,7 +174,9 @@ class WaveForce {
   WaveParams params_;
   double step_s_ = 0.01;
   std::uint64_t seed_ = 0;
-  core::RandomStream random_;
+  // Six normal draws per internal step: the ziggurat on SplitMix64 (core::normal_ziggurat),
+  // seeded from (seed, kWaves) like every other stream.
+  core::SplitMix64 random_;
   Biquad filter_[3];
   double white_scale_ = 0.0;                 // sqrt(q / T): w_1 sample scale
   double drift_scale_[3] = {0.0, 0.0, 0.0};  // sqrt(q_2 / T) per DOF: w_2 sample scale
@@ -201,16 +208,21 @@ class WorldForce {
   void reset();
   void step();
   Vector3 body_force(double psi_rad) const;
+  /// The same from the heading's sine and cosine (the simulator has them for the step).
+  Vector3 body_force(const core::SinCos& heading) const;
   double magnitude_N() const;
   double direction_rad() const;
 
  private:
+  void update_direction();
+
   WorldForceParams params_;
   double step_s_ = 0.01;
   std::uint64_t seed_ = 0;
   core::RandomStream random_;
   double gust_N_ = 0.0;
   double gust_direction_rad_ = 0.0;
+  core::SinCos direction_{0.0, 1.0};  // of direction_rad(), updated when it changes
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -77,14 +77,17 @@ int whole_substeps(const SimParams& p) {
 }
 
 // The state derivative of eq. 2.1 with kinematics; current enters the kinematics only, the
-// dynamics act on the velocity relative to the water.
+// dynamics act on the velocity relative to the water. The kinematics need only the heading's
+// sine and cosine: eta_dot = R(psi) nu_r + [V_current; 0], written out.
 struct Derivative {
   Vector3 eta_dot;
   Vector3 nu_dot;
 };
-Derivative derivative(const model::HydroModel& model, const Vector3& eta, const Vector3& nu_r,
-                      const Vector3& force, const Vector3& current_ned) {
-  return {model::eta_dot(eta, nu_r) + current_ned, model.acceleration(nu_r, force)};
+Derivative derivative(const model::HydroModel& model, const core::SinCos& heading,
+                      const Vector3& nu_r, const Vector3& force, const Vector3& current_ned) {
+  const Vector3 eta_dot(heading.cos * nu_r.x() - heading.sin * nu_r.y(),
+                        heading.sin * nu_r.x() + heading.cos * nu_r.y(), nu_r.z());
+  return {eta_dot + current_ned, model.acceleration(nu_r, force)};
 }
 
 }  // namespace
@@ -123,6 +126,7 @@ Simulator::Simulator(const model::VesselParams& vessel, const SimParams& params,
       noise_(params.measurement_noise, seed),
       waves_(params.waves, params.io_period_s / substeps_, seed),
       world_force_(params.world_force, params.io_period_s / substeps_, seed),
+      current_ned_(current_velocity_ned(params.current)),
       model_(vessel_.raised()) {
   reset(Vector3::Zero(), Vector3::Zero(), core::Pose2D{});
 }
@@ -131,7 +135,7 @@ void Simulator::reset(const Vector3& usv_eta, const Vector3& usv_nu, const core:
   now_ns_ = 0;
   eta_ = usv_eta;
   eta_.z() = core::ssa(eta_.z());
-  const Vector3 current_ned = current_velocity_ned(params_.current);
+  const Vector3& current_ned = current_ned_;
   nu_r_ = usv_nu - model::rotation(eta_.z()).transpose() * current_ned;
   stinger_state_ = StingerState::kRaised;
   stinger_fraction_ = 0.0;
@@ -159,7 +163,8 @@ void Simulator::reset(const Vector3& usv_eta, const Vector3& usv_nu, const core:
 }
 
 Vector3 Simulator::usv_nu() const {
-  return nu_r_ + model::rotation(eta_.z()).transpose() * current_velocity_ned(params_.current);
+  if (!params_.current.enabled) return nu_r_;
+  return nu_r_ + model::rotation(eta_.z()).transpose() * current_ned_;
 }
 
 Vector3 Simulator::stinger_tip_ned() const {
@@ -228,14 +233,17 @@ void Simulator::step(const Vector3& demand_pct, StingerCommand command) {
 }
 
 void Simulator::physics_step(double dt) {
+  // The heading's sine and cosine, once per step: for the disturbances' rotation into BODY
+  // and for the first RK4 stage; the later stages turn them by their own heading change.
+  const core::SinCos heading = core::sincos(eta_.z());
   Vector3 disturbance = Vector3::Zero();
   if (params_.waves.enabled) {
     waves_.step();
-    disturbance += waves_.body_force(eta_.z());
+    disturbance += waves_.body_force(heading);
   }
   if (params_.world_force.enabled) {
     world_force_.step();
-    disturbance += world_force_.body_force(eta_.z());
+    disturbance += world_force_.body_force(heading);
   }
   disturbance_body_ = disturbance;
   if (params_.actuator_lag.enabled) {
@@ -248,21 +256,23 @@ void Simulator::physics_step(double dt) {
       model_.thrust(jet_demand_) +
       stinger_asymmetry_force(params_.stinger_asymmetry, jet_demand_, stinger_fraction_) +
       disturbance;
-  const Vector3 current = current_velocity_ned(params_.current);
+  const Vector3& current = current_ned_;
 
   if (integrator_ == Integrator::kEuler) {
-    const Derivative k1 = derivative(model_, eta_, nu_r_, force, current);
+    const Derivative k1 = derivative(model_, heading, nu_r_, force, current);
     eta_ += dt * k1.eta_dot;
     nu_r_ += dt * k1.nu_dot;
   } else {
-    // Classical RK4 with the forces held over the step.
-    const Derivative k1 = derivative(model_, eta_, nu_r_, force, current);
-    const Derivative k2 = derivative(model_, eta_ + 0.5 * dt * k1.eta_dot,
+    // Classical RK4 with the forces held over the step. Stage k evaluates R(psi) at
+    // psi + h psi_dot of the previous stage: core::sincos_add turns the step's sine and
+    // cosine by that small angle (to rounding, without a new sin/cos).
+    const Derivative k1 = derivative(model_, heading, nu_r_, force, current);
+    const Derivative k2 = derivative(model_, core::sincos_add(heading, 0.5 * dt * k1.eta_dot.z()),
                                      nu_r_ + 0.5 * dt * k1.nu_dot, force, current);
-    const Derivative k3 = derivative(model_, eta_ + 0.5 * dt * k2.eta_dot,
+    const Derivative k3 = derivative(model_, core::sincos_add(heading, 0.5 * dt * k2.eta_dot.z()),
                                      nu_r_ + 0.5 * dt * k2.nu_dot, force, current);
-    const Derivative k4 =
-        derivative(model_, eta_ + dt * k3.eta_dot, nu_r_ + dt * k3.nu_dot, force, current);
+    const Derivative k4 = derivative(model_, core::sincos_add(heading, dt * k3.eta_dot.z()),
+                                     nu_r_ + dt * k3.nu_dot, force, current);
     eta_ += (dt / 6.0) * (k1.eta_dot + 2.0 * k2.eta_dot + 2.0 * k3.eta_dot + k4.eta_dot);
     nu_r_ += (dt / 6.0) * (k1.nu_dot + 2.0 * k2.nu_dot + 2.0 * k3.nu_dot + k4.nu_dot);
   }
@@ -281,7 +291,7 @@ void Simulator::move_auv(double dt) {
   }
   const AuvParams& p = params_.auv;
   Vector3 target = Vector3::Zero();  // [north, east] velocity the water gives the AUV
-  if (p.drift_with_current) target += current_velocity_ned(params_.current);
+  if (p.drift_with_current) target += current_ned_;
   if (p.jet_wash) {
     const double throttle = throttle_above_idle(jets(), params_.jets);
     const Vector3 outlet =

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "config/schema.hpp"
+#include "core/angles.hpp"
 #include "core/pose.hpp"
 #include "core/random.hpp"
 #include "core/time.hpp"
@@ -143,6 +144,7 @@ class Simulator {
   WaveForce waves_;
   WorldForce world_force_;
   core::RandomStream fix_random_;
+  Vector3 current_ned_;  // current_velocity_ned(params.current), constant over a run
 
   // State of one run.
   core::TimeNs now_ns_ = 0;

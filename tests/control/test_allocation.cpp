@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/allocation.hpp"
@@ -88,4 +89,45 @@ TEST(Allocation, FullModeCancelsTheSwayForceOfAYawDemand) {
   EXPECT_LT(std::abs(full.force.y()), 1.0);
   EXPECT_NEAR(full.force.z(), 60.0, 0.6);
   EXPECT_NE(full.demand_pct.y(), 0.0);
+}
+
+TEST(Allocation, SurgeYawResultIsTheBoundedLeastSquaresMinimum) {
+  // Eq. 2.5 over y_d = 0: the returned demand's cost must not exceed the smallest cost on a
+  // fine grid of feasible demands, whether it was solved in closed form (inside the bounds)
+  // or by the iteration (yaw demand saturated: surge and yaw residuals trade off).
+  core::RandomStream random(11, 1);
+  const control::DemandLimits near{60.0, 30.0, 60.0, 10.0};
+  int closed_form = 0, iterated = 0;
+  for (const auto& params :
+       {model::raised_stinger_table_2_3(), model::submerged_stinger_table_2_2()}) {
+    const model::HydroModel model(params);
+    for (const control::DemandLimits& limits : {kBounds, near}) {
+      for (int i = 0; i < 40; ++i) {
+        const Vector3 ref(random.uniform(-2500, 2500), 0.0, random.uniform(-1000, 1000));
+        const auto result = control::allocate(model, ref, limits, AllocationMode::kSurgeYaw);
+        (result.iterations == 0 ? closed_form : iterated) += 1;
+        auto cost = [&](const Vector3& demand) {
+          const Vector3 r = ref - model.thrust(demand);
+          return r.x() * r.x() + r.z() * r.z();
+        };
+        double grid_min = 1e300;
+        const Vector3 lo = limits.lower(), hi = limits.upper();
+        for (int a = 0; a <= 200; ++a) {
+          for (int b = 0; b <= 200; ++b) {
+            const Vector3 d(lo.x() + (hi.x() - lo.x()) * a / 200.0, 0.0,
+                            lo.z() + (hi.z() - lo.z()) * b / 200.0);
+            grid_min = std::min(grid_min, cost(d));
+          }
+        }
+        EXPECT_LE(cost(result.demand_pct), grid_min * (1.0 + 1e-9) + 1e-12)
+            << "ref " << ref.transpose() << " demand " << result.demand_pct.transpose();
+        EXPECT_EQ(result.demand_pct.y(), 0.0);
+        EXPECT_TRUE((result.demand_pct.array() >= lo.array() - 1e-12).all() &&
+                    (result.demand_pct.array() <= hi.array() + 1e-12).all());
+      }
+    }
+  }
+  // Both ways of solving were exercised.
+  EXPECT_GT(closed_form, 20);
+  EXPECT_GT(iterated, 5);
 }

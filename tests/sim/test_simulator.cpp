@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -49,8 +50,12 @@ TEST(Simulator, ConstantWorldForceAlongBodyXSettlesAtThesisSurgeSpeed) {
   EXPECT_NEAR(sway.usv_nu().x(), 0.0, 0.005);
 }
 
-TEST(Simulator, AllEffectsOffIsBitIdenticalToTheBareModelIntegratedByHand) {
-  // Reference: RK4 at 0.01 s on eq. 2.1 with the table 2.3 model, demand held per 0.1 s.
+TEST(Simulator, AllEffectsOffIsTheBareModelIntegratedByHandToRounding) {
+  // Reference: RK4 at 0.01 s on eq. 2.1 with the table 2.3 model, demand held per 0.1 s,
+  // R(psi) of every stage from std::sin / std::cos. The simulator turns the step's sin/cos
+  // by each stage's heading change instead (core::sincos_add), which differs by rounding
+  // only: over 6000 steps the poses agree to 1e-12 (the velocities do not depend on R(psi)).
+  double worst_eta = 0.0, worst_nu = 0.0;
   const auto vp = vessel();
   const usv::model::HydroModel raised(vp.raised);
   Vector3 eta(10.0, -5.0, 0.3);
@@ -76,11 +81,13 @@ TEST(Simulator, AllEffectsOffIsBitIdenticalToTheBareModelIntegratedByHand) {
       nu += (h / 6.0) * (k1n + 2.0 * k2n + 2.0 * k3n + k4n);
       eta.z() = usv::core::ssa(eta.z());
     }
-    ASSERT_EQ(sim.usv_eta(), eta) << "tick " << tick;
-    ASSERT_EQ(sim.usv_nu(), nu) << "tick " << tick;
-    ASSERT_EQ(sim.navigation().nu, nu);
+    worst_eta = std::max(worst_eta, (sim.usv_eta() - eta).cwiseAbs().maxCoeff());
+    worst_nu = std::max(worst_nu, (sim.usv_nu() - nu).cwiseAbs().maxCoeff());
+    ASSERT_EQ(sim.navigation().nu, sim.usv_nu());
     ASSERT_EQ(sim.active_demand(), demand);
   }
+  EXPECT_LT(worst_eta, 1e-12);
+  EXPECT_EQ(worst_nu, 0.0);
 }
 
 TEST(Simulator, DisabledEffectsWithAnyParametersAndSeedGiveTheBareModel) {
