@@ -1,5 +1,5 @@
 // Lockstep missions (DESIGN.md section 4, way 3) of the normal scenario: one mission per
-// iteration on one thread, and campaigns of 16 missions on one and on two worker threads
+// iteration on one thread, and campaigns of 64 missions on one and on two worker threads
 // (lockstep::run_campaign, as usv-campaign --jobs J). Counters: missions per second, simulated
 // seconds per wall second (the real-time factor) and wall milliseconds per 300 s of simulated
 // mission. Targets: a 300 s mission in <= 3 ms on one core, >= 1.8x with two jobs.
@@ -47,7 +47,10 @@ void BM_LockstepCampaign(benchmark::State& state) {
   const usv::lockstep::RunSetup& setup = normal_setup();
   usv::lockstep::CampaignSpec spec;
   spec.scenario = "normal";
-  spec.runs = 16;
+  // Missions differ in length (about 150 to 300 s): with few per campaign the last one leaves
+  // the other job idle, which a real campaign of hundreds of runs does not see. 64 keeps that
+  // tail below a few per cent of a campaign.
+  spec.runs = 64;
   const int jobs = static_cast<int>(state.range(0));
   double simulated_s = 0.0, missions = 0.0;
   for (auto _ : state) {
