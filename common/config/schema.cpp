@@ -344,15 +344,17 @@ void emit_schema(YAML::Emitter& out, const std::vector<std::unique_ptr<Schema::E
 }
 }  // namespace
 
-void load_text(const std::string& text, const std::string& source, const Schema& schema) {
-  YAML::Node root;
+YAML::Node parse_text(const std::string& text, const std::string& source) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& error) {
     std::ostringstream out;
     out << source << ":" << (error.mark.line + 1) << ": not valid YAML: " << error.msg;
     throw ConfigError(out.str());
   }
+}
+
+void apply_document(const YAML::Node& root, const std::string& source, const Schema& schema) {
   try {
     schema.apply(root, source);
   } catch (const YAML::Exception& error) {
@@ -362,6 +364,10 @@ void load_text(const std::string& text, const std::string& source, const Schema&
     out << source << ":" << (error.mark.line + 1) << ": unusable YAML: " << error.msg;
     throw ConfigError(out.str());
   }
+}
+
+void load_text(const std::string& text, const std::string& source, const Schema& schema) {
+  apply_document(parse_text(text, source), source, schema);
 }
 
 void load_file(const std::string& path, const Schema& schema) {

@@ -88,8 +88,14 @@ class Schema {
 
 /// Parse a YAML file and apply it to the schema. Errors name the file (and line).
 void load_file(const std::string& path, const Schema& schema);
-/// Parse YAML text and apply it; `source` is the name used in error messages.
+/// Parse YAML text and apply it; `source` is the name used in error messages. The same as
+/// apply_document(parse_text(text, source), source, schema).
 void load_text(const std::string& text, const std::string& source, const Schema& schema);
+/// The two halves of load_text, for applying one parsed text to several schemas (the config
+/// fuzz target): parse (ConfigError naming `source` and the line when it is not YAML) ...
+YAML::Node parse_text(const std::string& text, const std::string& source);
+/// ... and apply (ConfigError for anything wrong, yaml-cpp's own exceptions included).
+void apply_document(const YAML::Node& root, const std::string& source, const Schema& schema);
 
 /// Convenience: a parameter struct with its defaults, overwritten from a file when `path`
 /// is non-empty.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <fstream>
 
 #include "config/schema.hpp"
@@ -137,4 +139,29 @@ TEST(ConfigSchema, NonScalarKeyIsAConfigErrorNamingTheFileAndLine) {
   const std::string error = error_of("name: calm\nactuator_delay:\n  ? {a: 1}\n  : 2\n");
   EXPECT_EQ(error.rfind("scenario.yaml:", 0), 0u) << error;
   EXPECT_NE(error_of("? [x, y]: 3\n"), "");
+}
+
+// parse_text + apply_document are load_text in two halves: one parsed document applies to
+// several schemas, each error naming the source it was applied as.
+TEST(ConfigSchema, OneParsedDocumentAppliesToSeveralSchemasWithTheirOwnErrors) {
+  EXPECT_THROW(usv::config::parse_text("a: [1, 2\n", "broken.yaml"), ConfigError);
+  const YAML::Node document = usv::config::parse_text("runs: 42\n", "shared.yaml");
+  sample::Scenario first{}, second{};
+  Schema first_schema, second_schema;
+  declare(first_schema, first);
+  declare(second_schema, second);
+  usv::config::apply_document(document, "first.yaml", first_schema);
+  usv::config::apply_document(document, "second.yaml", second_schema);
+  EXPECT_EQ(first.runs, 42);
+  EXPECT_EQ(second.runs, 42);
+  sample::Effect effect{};
+  Schema effect_schema;
+  declare(effect_schema, effect);
+  try {
+    usv::config::apply_document(document, "effect.yaml", effect_schema);
+    FAIL() << "runs is not a key of the effect";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("effect.yaml:1: unknown key 'runs'", 0), 0u)
+        << error.what();
+  }
 }
