@@ -23,6 +23,23 @@ std::string default_qos_file() {
   return USV_DEFAULT_QOS_FILE;
 }
 
+Transport parse_transport(const std::string& text, const std::string& setting) {
+  if (text.empty() || text == "profile") return Transport::kProfile;
+  if (text == "udp") return Transport::kUdp;
+  throw DdsError(setting + " = '" + text +
+                 "' is not a transport: expected 'profile' (the QoS profile's: shared memory "
+                 "and UDP on loopback) or 'udp' (UDP on loopback only, no shared memory)");
+}
+
+Transport transport_from_env() {
+  const char* value = std::getenv("USV_DDS_TRANSPORT");
+  return parse_transport(value == nullptr ? "" : value, "USV_DDS_TRANSPORT");
+}
+
+const char* to_string(Transport transport) {
+  return transport == Transport::kUdp ? "udp" : "profile";
+}
+
 Participant::Participant(const ParticipantOptions& options)
     : qos_file_(options.qos_file.empty() ? default_qos_file() : options.qos_file),
       domain_id_(options.domain_id),
@@ -51,13 +68,8 @@ Participant::Participant(const ParticipantOptions& options)
     add_security_properties(options.security.dir, identity, qos.properties());
     secured_ = true;
   }
-  // USV_DDS_TRANSPORT=udp: loopback UDP only, no shared memory. The launcher starts a service
-  // it restarts after a crash this way: in Fast DDS 2.9 a process killed with SIGKILL can
-  // leave its shared-memory port a zombie that the writers keep delivering to, so that the
-  // restarted reader (which reuses the port) never receives a sample (upstream issues
-  // eProsima/Fast-DDS#2811 and #5053). Over UDP the restarted process is reached afresh.
-  if (const char* transport = std::getenv("USV_DDS_TRANSPORT");
-      transport != nullptr && std::string(transport) == "udp") {
+  // Transport::kUdp: loopback UDP only, no shared memory (why: participant.hpp).
+  if ((options.transport ? *options.transport : transport_from_env()) == Transport::kUdp) {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
     udp->maxInitialPeersRange = 32;

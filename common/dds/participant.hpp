@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -32,6 +33,24 @@ namespace usv::dds {
 
 class StopSignal;
 
+/// Which transports a participant uses (setting USV_DDS_TRANSPORT, services' --transport).
+///   kProfile ("profile", the default): those of the QoS profile - for usv_participant shared
+///            memory and UDPv4 on 127.0.0.1.
+///   kUdp ("udp"): UDPv4 on 127.0.0.1 only, no shared memory. In Fast DDS 2.9 a process killed
+///            with SIGKILL (or by systemd's watchdog) can leave its shared-memory port a zombie
+///            that the other participants keep delivering to, so that its restarted successor,
+///            which reuses the port, never receives a sample (upstream eProsima/Fast-DDS#2811,
+///            #5053). Over UDP a restarted process is reached afresh. usv-stack starts a
+///            restarted service so; the systemd units use it always (deploy/systemd).
+enum class Transport { kProfile, kUdp };
+
+/// "profile" or "udp"; empty is "profile". Anything else: DdsError naming `setting` (e.g.
+/// "USV_DDS_TRANSPORT"), the value and the choices.
+Transport parse_transport(const std::string& text, const std::string& setting);
+/// The transport $USV_DDS_TRANSPORT names (unset or empty: kProfile); DdsError when bad.
+Transport transport_from_env();
+const char* to_string(Transport transport);
+
 struct ParticipantOptions {
   int domain_id = 0;
   /// Fast DDS XML profile file; empty = default_qos_file().
@@ -43,6 +62,8 @@ struct ParticipantOptions {
   /// DDS Security (dds/security.hpp): off when `security.dir` is empty; the identity
   /// defaults to `name`.
   SecurityOptions security{};
+  /// Unset: transport_from_env().
+  std::optional<Transport> transport{};
 };
 
 /// The QoS file to use when none is given: $USV_QOS_FILE if set, else the source tree's

@@ -60,6 +60,13 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
               "DDS Security folder (make-test-pki.sh layout): authenticate as this service, "
               "apply its permissions, encrypt (default $USV_SECURITY_DIR; empty: off)",
               "DIR");
+  if (const char* transport = std::getenv("USV_DDS_TRANSPORT")) o.transport = transport;
+  args.option("--transport", o.transport,
+              "DDS transports: profile (the QoS profile's: shared memory and UDP on loopback) or "
+              "udp (UDP on loopback only, no shared memory: what a restarted service needs, see "
+              "dds/participant.hpp; the systemd units use it); default $USV_DDS_TRANSPORT or "
+              "profile",
+              "KIND");
   o.fault_injection = fault_injection_from_env();
   args.flag("--fault-injection", o.fault_injection,
             "tests only (also USV_FAULT_INJECTION=1): SIGUSR1 holds the compute loop until "
@@ -91,6 +98,12 @@ Service::Service(const std::string& name, const ServiceOptions& options)
     throw config::ConfigError("--domain " + std::to_string(options_.domain) + " out of 0.." +
                               std::to_string(dds::kMaxDomainId));
   }
+  dds::Transport transport = dds::Transport::kProfile;
+  try {
+    transport = dds::parse_transport(options_.transport, "--transport (or $USV_DDS_TRANSPORT)");
+  } catch (const dds::DdsError& error) {
+    throw config::ConfigError(error.what());
+  }
   if (options_.rt_priority > 0) {
     // Before the participant exists, so that its threads inherit the policy.
     sched_param param{};
@@ -114,7 +127,7 @@ Service::Service(const std::string& name, const ServiceOptions& options)
   }
   participant_ = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{options_.domain, options_.qos, "usv_participant", name_,
-                              dds::SecurityOptions{options_.security, name_}});
+                              dds::SecurityOptions{options_.security, name_}, transport});
   participant_->require_reader_profile("control_reader_sync");
   if (options_.clock == "sim") {
     // The clock's own reader: seq checks and a far-future check against the clock itself,
@@ -129,9 +142,19 @@ Service::Service(const std::string& name, const ServiceOptions& options)
   health_writer_ =
       std::make_unique<dds::Publisher<msg::Health>>(*participant_, dds::topics::kHealth);
   next_health_ = std::chrono::steady_clock::now();
+  systemd_ = SystemdNotifier::from_environment();
+  if (systemd_.enabled()) {
+    std::cerr << name_ << ": systemd notifications to " << systemd_.socket_path()
+              << (systemd_.watchdog_timeout().count() > 0
+                      ? ", watchdog " + std::to_string(systemd_.watchdog_timeout().count() / 1000) +
+                            " ms (pinged from the compute loop)"
+                      : std::string(", no watchdog"))
+              << std::endl;
+  }
 }
 
 Service::~Service() {
+  systemd_.stopping();
   set_health(msg::HEALTH_STOPPING, "stopping");
   publish_health();
   // Give the reliable health sample a moment to reach the recorder.
@@ -217,6 +240,17 @@ void Service::set_counter(const std::string& name, std::uint64_t value) {
 
 void Service::tick() {
   const auto now = std::chrono::steady_clock::now();
+  if (systemd_.enabled()) {
+    if (!systemd_ready_sent_) {
+      systemd_ready_sent_ = true;
+      if (systemd_.ready(name_ + ": compute loop running")) log("systemd: READY=1");
+    }
+    systemd_.keep_alive(now);
+    if (systemd_.last_error() != systemd_error_) {
+      systemd_error_ = systemd_.last_error();
+      log("systemd notification failed: " + systemd_error_);
+    }
+  }
   if (now < next_health_) return;
   next_health_ = now + seconds(config_.stack.health_period_s);
   publish_health();

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "adapter/stack_config.hpp"
+#include "adapter/systemd_notify.hpp"
 #include "cli/args.hpp"
 #include "dds/clock.hpp"
 #include "dds/participant.hpp"
@@ -38,8 +39,9 @@ struct ServiceOptions {
   std::string clock = "sim";  // "sim": sim/clock; "wall": the system clock (vessel)
   bool sync = false;          // synchronous simulation: reliable control readers, waits
   double startup_timeout_s = 10.0;
-  int rt_priority = 0;   // > 0: run under SCHED_FIFO at this priority (as on the vessel)
-  std::string security;  // DDS Security folder (dds/security.hpp); empty: security off
+  int rt_priority = 0;    // > 0: run under SCHED_FIFO at this priority (as on the vessel)
+  std::string security;   // DDS Security folder (dds/security.hpp); empty: security off
+  std::string transport;  // dds::Transport by name: "profile" (or empty) or "udp"
   // Test hook, off by default (--fault-injection or USV_FAULT_INJECTION=1): SIGUSR1 holds the
   // service's compute loop until SIGUSR2, while its DDS threads (and so DDS liveliness) keep
   // running. See hold_if_trapped().
@@ -47,7 +49,7 @@ struct ServiceOptions {
 };
 
 /// Adds --scenario, --preset, --config, --domain, --qos, --clock, --sync, --startup-timeout,
-/// --rt-priority, --security, --fault-injection.
+/// --rt-priority, --security, --transport, --fault-injection.
 void add_options(cli::ArgParser& args, ServiceOptions& options);
 
 /// Runs `body`, turning startup errors (bad configuration, DDS entities that cannot be
@@ -118,7 +120,10 @@ class Service {
   /// Health state and counters; published by tick() at health_period_s (wall time).
   void set_health(msg::HealthLevel level, const std::string& text);
   void set_counter(const std::string& name, std::uint64_t value);
-  /// Publishes the health report when due; call from the main loop.
+  /// Publishes the health report when due; call from the main loop - the loop that computes
+  /// the outputs, and only from it: under systemd (systemd_notify.hpp) its first call says
+  /// READY=1 and every call may ping the watchdog, so a loop that hangs (or is held by the
+  /// fault-injection trap) stops the pings and systemd restarts the service.
   void tick();
   /// Publishes the health report now.
   void publish_health();
@@ -138,6 +143,9 @@ class Service {
   const dds::SimulatedClock* simulated_clock_ = nullptr;  // clock_ when it is simulated
   const dds::StopSignal& stop_;
   std::unique_ptr<dds::Publisher<msg::Health>> health_writer_;
+  SystemdNotifier systemd_;  // disabled outside systemd (no $NOTIFY_SOCKET)
+  bool systemd_ready_sent_ = false;
+  std::string systemd_error_;  // the last notification error logged (logged once each)
   std::mutex health_mutex_;
   msg::HealthLevel level_ = msg::HEALTH_STARTING;
   std::string health_text_ = "starting";

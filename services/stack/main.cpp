@@ -48,7 +48,7 @@ struct Child {
 };
 
 /// Starts a service. `udp_only`: the service talks loopback UDP only (USV_DDS_TRANSPORT=udp,
-/// see dds/participant.cpp: a restart after a crash must not reuse a zombie shared-memory port).
+/// see dds/participant.hpp: a restart after a crash must not reuse a zombie shared-memory port).
 pid_t spawn(const std::vector<std::string>& argv, bool udp_only = false) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));

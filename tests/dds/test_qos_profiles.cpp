@@ -253,5 +253,62 @@ TEST(QosProfiles, AMissingProfileOrFileIsReportedByName) {
   }
 }
 
+// USV_DDS_TRANSPORT / --transport: a documented setting with two values, and a clear error
+// naming the setting, the value and the choices for anything else.
+TEST(Transport, SettingAcceptsProfileAndUdpAndNamesABadValue) {
+  EXPECT_EQ(parse_transport("", "USV_DDS_TRANSPORT"), Transport::kProfile);
+  EXPECT_EQ(parse_transport("profile", "USV_DDS_TRANSPORT"), Transport::kProfile);
+  EXPECT_EQ(parse_transport("udp", "USV_DDS_TRANSPORT"), Transport::kUdp);
+  for (const std::string bad : {"UDP", "shm", "udp ", "tcp"}) {
+    try {
+      parse_transport(bad, "USV_DDS_TRANSPORT");
+      FAIL() << "accepted '" << bad << "'";
+    } catch (const DdsError& error) {
+      const std::string text = error.what();
+      EXPECT_NE(text.find("USV_DDS_TRANSPORT = '" + bad + "'"), std::string::npos) << text;
+      EXPECT_NE(text.find("'profile'"), std::string::npos) << text;
+      EXPECT_NE(text.find("'udp'"), std::string::npos) << text;
+    }
+  }
+}
+
+TEST(Transport, ABadEnvironmentValueStopsParticipantCreation) {
+  ::setenv("USV_DDS_TRANSPORT", "shared", 1);
+  EXPECT_THROW(Participant never(testing::options("transport-bad")), DdsError);
+  // An explicit choice does not read the environment.
+  ParticipantOptions explicit_udp = testing::options("transport-explicit");
+  explicit_udp.transport = Transport::kUdp;
+  EXPECT_NO_THROW(Participant fine(explicit_udp));
+  ::unsetenv("USV_DDS_TRANSPORT");
+}
+
+// What a restarted service (and every systemd unit) runs: UDP on loopback only, no shared
+// memory, and it still talks to participants on the profile's transports.
+TEST(Transport, UdpHasNoSharedMemoryAndTalksToProfileParticipants) {
+  ParticipantOptions udp_options = testing::options("transport-udp");
+  udp_options.transport = Transport::kUdp;
+  Participant udp_participant(udp_options);
+  const fdds::DomainParticipantQos qos = udp_participant.native()->get_qos();
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  const auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      qos.transport().user_transports.front());
+  ASSERT_NE(udp, nullptr);
+  EXPECT_EQ(udp->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+
+  Participant profile_participant(testing::options("transport-profile"));
+  Subscriber<msg::NavState> reader(profile_participant, topics::kNavState);
+  Publisher<msg::NavState> writer(udp_participant, topics::kNavState);
+  ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
+  std::size_t received = 0;
+  EXPECT_TRUE(testing::eventually([&] { return received > 0; },
+                                  [&] {
+                                    msg::NavState sample;
+                                    sample.stamp_ns(1);
+                                    writer.publish(sample);
+                                    received += reader.take_all().size();
+                                  }));
+}
+
 }  // namespace
 }  // namespace usv::dds

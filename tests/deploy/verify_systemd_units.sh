@@ -15,9 +15,12 @@ for unit in "$source_dir"/deploy/systemd/*.service "$source_dir"/deploy/systemd/
     "$unit" > "$scratch/$(basename "$unit")"
 done
 units=("$scratch"/*.service "$scratch"/*.target)
-# Every deployed service is in usv.target; every unit hardened and restarted on failure.
+# Every unit hardened, restarted on failure, watched by systemd's watchdog (the service pings
+# from its compute loop) and on UDP only (a restarted service must not meet a zombie
+# shared-memory port).
 for unit in "$scratch"/*.service; do
-  for key in NoNewPrivileges=yes ProtectSystem=strict PrivateTmp=yes User=usv Restart=on-failure; do
+  for key in NoNewPrivileges=yes ProtectSystem=strict PrivateTmp=yes User=usv Restart=on-failure \
+             Type=notify NotifyAccess=main WatchdogSec= Environment=USV_DDS_TRANSPORT=udp; do
     grep -q "^$key" "$unit" || { echo "$(basename "$unit"): missing $key"; exit 1; }
   done
 done

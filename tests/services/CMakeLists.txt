@@ -58,3 +58,9 @@ add_test(NAME test_stack_lossy_link_50 COMMAND test_stack_lossy_link
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(test_stack_lossy_link_50 PROPERTIES LABELS "long;faults" TIMEOUT 10800
                      RUN_SERIAL TRUE ENVIRONMENT "USV_LOSSY_RUNS=50")
+
+# The systemd notification client (READY, STOPPING, watchdog pings) against a socket the test
+# creates, and usv-jet-gateway under it: no pings while the fault-injection trap holds it.
+usv_test(test_systemd_notify SOURCES test_systemd_notify.cpp DEPS usv_stack_test_support
+         LABELS integration TIMEOUT 60)
+add_dependencies(test_systemd_notify usv-jet-gateway)
