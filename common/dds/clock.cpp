@@ -1,6 +1,7 @@
 #include "dds/clock.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "dds/stop_signal.hpp"
@@ -32,8 +33,31 @@ bool WallClock::sleep_until(core::TimeNs t_ns, std::chrono::nanoseconds wall_tim
   }
 }
 
+SimulatedTime::Step SimulatedTime::advance(core::TimeNs t_ns, double time_warp) {
+  if (started_) {
+    time_warp_ = time_warp;
+    if (t_ns < now_ns_) return Step::kBackward;
+    now_ns_ = t_ns;
+    return Step::kAdvanced;
+  }
+  // The window stretched by the warp, as SampleGate's future limit; in long double so that
+  // stamps anywhere in int64 cannot overflow the difference.
+  const double scale = std::isfinite(time_warp) ? std::max(1.0, time_warp) : 1.0;
+  const long double ahead = static_cast<long double>(t_ns) - static_cast<long double>(now_ns_);
+  const bool agrees = has_candidate_ && ahead >= 0.0L &&
+                      ahead <= static_cast<long double>(start_window_ns_) * scale;
+  if (has_candidate_ && !agrees) ++disagreements_;
+  now_ns_ = t_ns;
+  time_warp_ = time_warp;
+  has_candidate_ = true;
+  if (!agrees) return Step::kCandidate;
+  started_ = true;
+  return Step::kStarted;
+}
+
 SimulatedClock::SimulatedClock(Participant& participant, ReaderEventCallback on_event,
-                               const SampleGate::Limits& limits) {
+                               const SampleGate::Limits& limits)
+    : time_(limits.max_future_ns) {
   Subscriber<msg::SimClock>::Options options;
   options.on_event = std::move(on_event);
   options.gate = limits;
@@ -54,18 +78,21 @@ core::TimeNs SimulatedClock::now_ns() const { return now_ns_.load(); }
 
 double SimulatedClock::time_warp() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return time_warp_;
+  return time_.time_warp();
+}
+
+std::uint64_t SimulatedClock::start_disagreements() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return time_.disagreements();
 }
 
 void SimulatedClock::advance(core::TimeNs t_ns, double time_warp) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    time_warp_ = time_warp;
-    if (started_.load() && t_ns < now_ns_.load()) {
-      ++backward_steps_;
-      return;
-    }
-    now_ns_.store(t_ns);
+    const SimulatedTime::Step step = time_.advance(t_ns, time_warp);
+    if (step == SimulatedTime::Step::kBackward) ++backward_steps_;
+    if (step != SimulatedTime::Step::kAdvanced && step != SimulatedTime::Step::kStarted) return;
+    now_ns_.store(time_.now_ns());
     started_.store(true);
   }
   advanced_.notify_all();

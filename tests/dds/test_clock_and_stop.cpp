@@ -64,6 +64,86 @@ TEST(SimulatedClock, FollowsSimClockSamplesAndNeverGoesBackwards) {
   EXPECT_FALSE(clock.sleep_until(10'000'000'000, 50ms));
 }
 
+// A clock starts on two agreeing samples, so that one absurd first stamp cannot set it for
+// good (it never goes back, and every reader checks stamps against it).
+TEST(SimulatedTime, StartsOnlyWhenTheNextSampleConfirmsTheFirst) {
+  SimulatedTime time(core::from_seconds(5.0));
+  EXPECT_EQ(time.advance(0, 1.0), SimulatedTime::Step::kCandidate);
+  EXPECT_FALSE(time.started());
+  EXPECT_EQ(time.now_ns(), 0);
+  EXPECT_EQ(time.advance(100'000'000, 1.0), SimulatedTime::Step::kStarted);
+  EXPECT_TRUE(time.started());
+  EXPECT_EQ(time.now_ns(), 100'000'000);
+  EXPECT_EQ(time.advance(200'000'000, 1.0), SimulatedTime::Step::kAdvanced);
+  EXPECT_EQ(time.advance(150'000'000, 1.0), SimulatedTime::Step::kBackward);
+  EXPECT_EQ(time.now_ns(), 200'000'000);
+  EXPECT_EQ(time.disagreements(), 0u);
+}
+
+TEST(SimulatedTime, AnAbsurdFirstStampIsReplacedNotAdopted) {
+  constexpr core::TimeNs kFarFuture = 9'000'000'000'000'000'000;
+  constexpr core::TimeNs kFarPast = -9'000'000'000'000'000'000;
+  for (const core::TimeNs absurd : {kFarFuture, kFarPast, core::from_seconds(3600.0)}) {
+    SimulatedTime time(core::from_seconds(5.0));
+    EXPECT_EQ(time.advance(absurd, 1.0), SimulatedTime::Step::kCandidate);
+    // The real ticks: the first disagrees with the absurd candidate, the second confirms it.
+    EXPECT_EQ(time.advance(10 * core::kNsPerSecond, 1.0), SimulatedTime::Step::kCandidate);
+    EXPECT_EQ(time.advance(10 * core::kNsPerSecond + 100'000'000, 1.0),
+              SimulatedTime::Step::kStarted);
+    EXPECT_EQ(time.now_ns(), 10 * core::kNsPerSecond + 100'000'000) << absurd;
+    EXPECT_EQ(time.disagreements(), 1u);
+    // Once started, the clock follows the real ticks.
+    EXPECT_EQ(time.advance(10 * core::kNsPerSecond + 200'000'000, 1.0),
+              SimulatedTime::Step::kAdvanced);
+  }
+  // An absurd sample between two real ones does not start the clock either.
+  SimulatedTime time(core::from_seconds(5.0));
+  time.advance(0, 1.0);
+  EXPECT_EQ(time.advance(kFarFuture, 1.0), SimulatedTime::Step::kCandidate);
+  EXPECT_EQ(time.advance(100'000'000, 1.0), SimulatedTime::Step::kCandidate);
+  EXPECT_EQ(time.advance(200'000'000, 1.0), SimulatedTime::Step::kStarted);
+}
+
+TEST(SimulatedTime, TheStartWindowStretchesWithTheTimeWarp) {
+  SimulatedTime time(core::from_seconds(5.0));
+  time.advance(0, 10.0);
+  // 40 s of simulated time between two samples is 4 s of wall time at warp 10: agrees.
+  EXPECT_EQ(time.advance(core::from_seconds(40.0), 10.0), SimulatedTime::Step::kStarted);
+  SimulatedTime slow(core::from_seconds(5.0));
+  slow.advance(0, 1.0);
+  EXPECT_EQ(slow.advance(core::from_seconds(40.0), 1.0), SimulatedTime::Step::kCandidate);
+}
+
+// Over DDS: a forged far-future first sim/clock sample, then the simulator's ticks. Before,
+// the clock adopted the forged stamp and never moved again.
+TEST(SimulatedClock, AForgedFirstSampleDoesNotStopTheClock) {
+  Participant simulator(testing::options("simulator-forged"));
+  Participant service(testing::options("service-forged"));
+  SimulatedClock clock(service);
+  Publisher<msg::SimClock> ticks(simulator, topics::kSimClock);
+  ASSERT_TRUE(ticks.wait_for_readers(1, 10s));
+  msg::SimClock tick;
+  tick.time_warp(1.0);
+  tick.stamp_ns(9'000'000'000'000'000'000);
+  ticks.publish(tick);
+  std::this_thread::sleep_for(100ms);
+  core::TimeNs stamp = 0;
+  ASSERT_TRUE(testing::eventually([&] { return clock.started() && clock.now_ns() > 0; },
+                                  [&] {
+                                    stamp += 100'000'000;
+                                    tick.stamp_ns(stamp);
+                                    ticks.publish(tick);
+                                    std::this_thread::sleep_for(10ms);
+                                  },
+                                  5s));
+  EXPECT_LE(clock.now_ns(), stamp);
+  EXPECT_GE(clock.start_disagreements(), 1u) << "the forged sample was not seen";
+  const core::TimeNs later = stamp + 1'000'000'000;
+  tick.stamp_ns(later);
+  EXPECT_TRUE(testing::eventually([&] { return clock.now_ns() == later; },
+                                  [&] { ticks.publish(tick); }, 5s));
+}
+
 TEST(StopSignal, SigtermRequestsAStopAndWakesWaiters) {
   StopSignal& stop = StopSignal::install();
   EXPECT_FALSE(stop.requested());
