@@ -143,8 +143,7 @@ WaveForce::WaveForce(const WaveParams& params, double step_s, std::uint64_t seed
 }
 
 void WaveForce::reset() {
-  random_ =
-      core::SplitMix64(core::mix_seed(seed_, static_cast<std::uint64_t>(RandomStreamId::kWaves)));
+  random_ = make_stream(seed_, RandomStreamId::kWaves);
   for (int i = 0; i < 3; ++i) {
     filter_[i].x1 = filter_[i].x2 = filter_[i].y1 = filter_[i].y2 = 0.0;
     drift_[i] = 0.0;
@@ -154,20 +153,17 @@ void WaveForce::reset() {
 }
 
 Vector3 WaveForce::step() {
-  // Six normal draws per internal step, the simulator's highest-rate noise: the ziggurat
-  // normal on SplitMix64 (the same N(0, 1) as RandomStream::normal(), at a fraction of the
-  // cost of Box-Muller on mt19937_64).
   for (int i = 0; i < 3; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     Biquad& f = filter_[i];
-    const double w1 = white_scale_ * core::normal_ziggurat(random_);
+    const double w1 = white_scale_ * random_.normal();
     const double y = f.b0 * (w1 - f.x2) - f.a1 * f.y1 - f.a2 * f.y2;
     f.x2 = f.x1;
     f.x1 = w1;
     f.y2 = f.y1;
     f.y1 = y;
     // Drift d = w_2 / s, Tustin: d_k = d_{k-1} + T/2 (w_k + w_{k-1}); w_2 of intensity q.
-    const double w2 = drift_scale_[i] * core::normal_ziggurat(random_);
+    const double w2 = drift_scale_[i] * random_.normal();
     drift_[i] += 0.5 * step_s_ * (w2 + drift_input_[i]);
     drift_input_[i] = w2;
     drift_[i] = std::clamp(drift_[i], -params_.drift_limit[k], params_.drift_limit[k]);

@@ -174,9 +174,7 @@ class WaveForce {
   WaveParams params_;
   double step_s_ = 0.01;
   std::uint64_t seed_ = 0;
-  // Six normal draws per internal step: the ziggurat on SplitMix64 (core::normal_ziggurat),
-  // seeded from (seed, kWaves) like every other stream.
-  core::SplitMix64 random_;
+  core::RandomStream random_;
   Biquad filter_[3];
   double white_scale_ = 0.0;                 // sqrt(q / T): w_1 sample scale
   double drift_scale_[3] = {0.0, 0.0, 0.0};  // sqrt(q_2 / T) per DOF: w_2 sample scale
