@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "core/time.hpp"
 #include "dds/clock.hpp"
@@ -179,13 +181,31 @@ TEST(Soak, StackKeepsMemoryFlatAndLeaksNoFileDescriptorsOrSharedMemory) {
     EXPECT_LE(e.fds, w.fds) << name << ": open file descriptors grew after warm-up";
   }
 
-  // Everything the stack mapped from /dev/shm is gone once it has stopped (except what this
-  // test's own participant, still alive, holds: its segment and port).
-  std::this_thread::sleep_for(500ms);
-  const std::set<std::string> own = shm_files_of(::getpid());
+  // Everything the stack mapped from /dev/shm is gone once it has stopped. A file some live
+  // process still holds is not the stack's leak: this test's own participant, or a test that
+  // runs beside this one (ctest -j) and whose participants share a port file. Fast DDS unlinks
+  // a port when its last user closes it, so give the stack's exit a moment to finish.
+  auto held_by_a_live_process = [] {
+    std::set<std::string> held;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it("/proc", ec), end; !ec && it != end;
+         it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+      const auto files = shm_files_of(static_cast<pid_t>(std::stol(name)));
+      held.insert(files.begin(), files.end());
+    }
+    return held;
+  };
   std::vector<std::string> left;
-  for (const auto& path : shm_used) {
-    if (own.count(path) == 0 && std::filesystem::exists(path)) left.push_back(path);
+  for (const auto give_up = std::chrono::steady_clock::now() + 3s;;) {
+    const std::set<std::string> held = held_by_a_live_process();
+    left.clear();
+    for (const auto& path : shm_used) {
+      if (held.count(path) == 0 && std::filesystem::exists(path)) left.push_back(path);
+    }
+    if (left.empty() || std::chrono::steady_clock::now() > give_up) break;
+    std::this_thread::sleep_for(100ms);
   }
   std::printf("shared-memory files used by the stack: %zu, left after it stopped: %zu\n",
               shm_used.size(), left.size());
