@@ -100,6 +100,17 @@ TEST(Soak, StackKeepsMemoryFlatAndLeaksNoFileDescriptorsOrSharedMemory) {
       std::string(USV_BINARY_DIR) + "/tests/soak-" + std::to_string(domain) + ".mcap";
   const auto wall_start = std::chrono::steady_clock::now();
 
+  // Shared-memory files already there (a process killed earlier, in a test or by hand, leaves
+  // its Fast DDS files behind; a participant of this stack may map one again): not this
+  // stack's leak.
+  std::set<std::string> shm_before;
+  {
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it("/dev/shm", ec), end; !ec && it != end;
+         it.increment(ec)) {
+      shm_before.insert(it->path().string());
+    }
+  }
   // The test's own participant reads the stack clock (sim/clock) to place the samples.
   dds::Participant participant({domain, kConfig + "qos/usv_qos.xml", "usv_participant", "soak"});
   dds::SimulatedClock clock(participant);
@@ -202,13 +213,19 @@ TEST(Soak, StackKeepsMemoryFlatAndLeaksNoFileDescriptorsOrSharedMemory) {
     const std::set<std::string> held = held_by_a_live_process();
     left.clear();
     for (const auto& path : shm_used) {
-      if (held.count(path) == 0 && std::filesystem::exists(path)) left.push_back(path);
+      if (held.count(path) == 0 && shm_before.count(path) == 0 && std::filesystem::exists(path)) {
+        left.push_back(path);
+      }
     }
     if (left.empty() || std::chrono::steady_clock::now() > give_up) break;
     std::this_thread::sleep_for(100ms);
   }
-  std::printf("shared-memory files used by the stack: %zu, left after it stopped: %zu\n",
-              shm_used.size(), left.size());
+  std::size_t reused = 0;
+  for (const auto& path : shm_used) reused += shm_before.count(path);
+  std::printf(
+      "shared-memory files used by the stack: %zu (%zu there before it started), left after "
+      "it stopped: %zu\n",
+      shm_used.size(), reused, left.size());
   EXPECT_GT(shm_used.size(), 0u) << "the stack uses Fast DDS's shared-memory transport";
   for (const auto& path : left) ADD_FAILURE() << "shared-memory file left behind: " << path;
 
