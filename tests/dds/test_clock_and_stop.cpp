@@ -122,6 +122,9 @@ TEST(SimulatedClock, AForgedFirstSampleDoesNotStopTheClock) {
   SimulatedClock clock(service);
   Publisher<msg::SimClock> ticks(simulator, topics::kSimClock);
   ASSERT_TRUE(ticks.wait_for_readers(1, 10s));
+  // The writer has matched the clock's reader; give the reader's side of the match time to
+  // complete too, or the one forged (volatile) sample can be dropped before it is seen.
+  std::this_thread::sleep_for(500ms);
   msg::SimClock tick;
   tick.time_warp(1.0);
   tick.stamp_ns(9'000'000'000'000'000'000);
