@@ -3,13 +3,15 @@
   QoS profiles of the USV recovery stack (DESIGN.md section 2), loaded by common/dds.
   Topic classes (common/dds/topics.hpp maps each topic to one):
     control  10 Hz control topics: writer reliable (so the recorder's reliable readers match)
-             keep-last 1; reader best-effort keep-last 1 (act on the newest sample only);
+             keep-last 200 with a 100 ms heartbeat (a reliable reader's missed sample is
+             repaired, not lost); reader best-effort keep-last 1 (act on the newest sample only);
              deadline 150 ms (1.5 periods), automatic liveliness with 1 s lease.
     event    plan/path, mission/state, stinger/state, stinger/command: reliable,
              transient-local (late joiners get the last events), keep-last 32, no deadline.
     health   health, keyed by service, 1 Hz: reliable, transient-local, keep-last 1 per
              service, deadline 3 s per service.
-    clock    sim/clock: writer reliable keep-last 1, reader best-effort keep-last 1.
+    clock    sim/clock: writer reliable keep-last 200 (100 ms heartbeat), reader best-effort
+             keep-last 1.
     recorder reliable keep-last 1000 readers, volatile (control/clock topics) or
              transient-local (event/health topics); no deadline, so they never constrain
              a writer, and keep-last writers never block on them.
@@ -59,9 +61,13 @@
     </participant>
 
     <!-- control: 10 Hz control topics -->
+    <!-- The writers keep the last 200 samples and announce them every 100 ms, so a reliable
+         reader that missed one (the recorder, a synchronous-mode reader, under CPU load or a
+         lossy link) gets it repaired instead of lost; the service readers are keep-last 1
+         and act on the newest sample only. Keep-last never blocks the writer. -->
     <data_writer profile_name="control_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -74,6 +80,9 @@
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="control_reader">
       <topic>
@@ -187,13 +196,16 @@
     <!-- clock: sim/clock -->
     <data_writer profile_name="clock_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>200</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="clock_reader">
       <topic>

@@ -5,6 +5,7 @@
 // are reliable and deep but separate from the control chain's, and keep-last writers never
 // block on them, so the recorder cannot stall a controller. The file is flushed at least once
 // a second (a kill loses at most the last second) and closed with a summary on a clean stop.
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <map>
@@ -75,6 +76,16 @@ class RawTopicRecorder : public fdds::DataReaderListener {
     participant_.subscriber()->delete_datareader(reader_);
   }
 
+  // A sample this reader will never get: the writer no longer held it when the reader asked
+  // for a repair. Counted, reported and left out; the recording says nothing false.
+  void on_sample_lost(fdds::DataReader* /*reader*/, const fdds::SampleLostStatus& status) override {
+    if (status.total_count_change > 0) {
+      lost_.fetch_add(static_cast<std::uint64_t>(status.total_count_change));
+    }
+  }
+  const std::string& topic() const { return topic_; }
+  std::uint64_t lost() const { return lost_.load(); }
+
   void on_data_available(fdds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(callback_mutex_);
     dds::RawSample sample;
@@ -101,6 +112,7 @@ class RawTopicRecorder : public fdds::DataReaderListener {
   std::uint16_t channel_;
   fdds::DataReader* reader_ = nullptr;
   std::mutex callback_mutex_;
+  std::atomic<std::uint64_t> lost_{0};
 };
 
 int run(const adapter::ServiceOptions& options, const std::string& output) {
@@ -153,9 +165,24 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
   service.log("recording " + std::to_string(readers.size()) + " topics to " + output);
   service.publish_health();
   auto next_flush = std::chrono::steady_clock::now();
+  std::vector<std::uint64_t> lost_reported(readers.size(), 0);
+  // Losses are logged within a loop period of their notice, per topic with the running total.
+  auto report_losses = [&] {
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < readers.size(); ++i) {
+      const std::uint64_t lost = readers[i]->lost();
+      total += lost;
+      if (lost == lost_reported[i]) continue;
+      lost_reported[i] = lost;
+      service.log("samples lost on '" + readers[i]->topic() + "': " + std::to_string(lost) +
+                  " in total (never received: gone from the writer before a repair)");
+    }
+    service.set_counter("samples_lost", total);
+  };
   while (!service.stop().requested()) {
     service.hold_if_trapped();  // the flush loop; the DDS threads go on writing
     service.stop().wait_for(std::chrono::milliseconds(100));
+    report_losses();
     if (std::chrono::steady_clock::now() >= next_flush) {
       next_flush = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
       std::lock_guard<std::mutex> lock(recording.mutex);
@@ -167,6 +194,7 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
   }
   // Let in-flight reliable samples (the last health reports) arrive, then close.
   service.stop().wait_for(std::chrono::milliseconds(0));
+  report_losses();
   readers.clear();
   health_reader.reset();
   std::lock_guard<std::mutex> lock(recording.mutex);

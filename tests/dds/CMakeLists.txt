@@ -4,7 +4,7 @@ find_package(tinyxml2 REQUIRED)
 usv_test(test_dds_layer
   SOURCES test_guarded_take.cpp test_qos_profiles.cpp test_clock_and_stop.cpp
           test_idl_types.cpp test_validation.cpp test_raw_samples.cpp
-          test_sample_gate.cpp
+          test_sample_gate.cpp test_sample_loss.cpp
   DEPS usv_dds tinyxml2::tinyxml2
   LABELS dds TIMEOUT 60)
 

@@ -169,6 +169,22 @@ TEST(QosProfiles, ControlTopicsHaveA150msDeadlineAndKeepLastOneReaders) {
   EXPECT_EQ(path_writer.qos().durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
 }
 
+// A reliable reader (the recorder, a synchronous-mode reader) that misses a control or clock
+// sample under load gets it repaired only while the writer still holds it and says so: the
+// writers keep a history far longer than a heartbeat period at the fastest warp, and announce
+// it at least every 100 ms (the Fast DDS default is 3 s).
+TEST(QosProfiles, ControlAndClockWritersKeepEnoughHistoryToRepairAReliableReader) {
+  Participant participant(testing::options("qos-repair"));
+  Publisher<msg::NavState> control(participant, topics::kNavState);
+  Publisher<msg::SimClock> clock(participant, topics::kSimClock);
+  for (const fdds::DataWriterQos& qos : {control.qos(), clock.qos()}) {
+    EXPECT_EQ(qos.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+    EXPECT_EQ(qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_GE(qos.history().depth, 100);
+    EXPECT_LE(qos.reliable_writer_qos().times.heartbeatPeriod, Duration_t(0, 100'000'000));
+  }
+}
+
 /// DDS request/offer rules: a reader's demands must not exceed what the writer offers.
 void expect_compatible(const std::string& topic, const std::string& writer_name,
                        const ExpectedQos& writer, const std::string& reader_name,

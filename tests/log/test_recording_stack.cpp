@@ -10,8 +10,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -73,6 +75,22 @@ const Mission& mission() {
   return m;
 }
 
+/// The recorder's own account of samples it never got: per topic, the last running total
+/// of its "samples lost on 'TOPIC': N in total" lines.
+std::map<std::string, std::size_t> lost_samples_in(const std::string& recorder_output) {
+  std::map<std::string, std::size_t> lost;
+  const std::string marker = "samples lost on '";
+  for (std::size_t at = recorder_output.find(marker); at != std::string::npos;
+       at = recorder_output.find(marker, at + 1)) {
+    const std::size_t name_begin = at + marker.size();
+    const std::size_t name_end = recorder_output.find("': ", name_begin);
+    if (name_end == std::string::npos) break;
+    const std::string topic = recorder_output.substr(name_begin, name_end - name_begin);
+    lost[topic] = std::stoul(recorder_output.substr(name_end + 3));
+  }
+  return lost;
+}
+
 std::string tail(const std::string& text) {
   return text.substr(text.size() > 3000 ? text.size() - 3000 : 0);
 }
@@ -88,11 +106,16 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
   EXPECT_TRUE(clean.summary.complete);
 
   // Every message the independent recorder got more than 1 s before the kill is in the
-  // killed file, byte for byte. (The recorders' own health reports differ by nature.)
+  // killed file, byte for byte, unless the killed recorder itself reported it lost (DDS told
+  // it the writer no longer held the sample; the recorder logs that within 0.1 s, so a loss
+  // before the cutoff is in its output before the kill). (The recorders' own health reports
+  // differ by nature.)
+  const std::map<std::string, std::size_t> reported_lost = lost_samples_in(m.recorder_output);
   const std::uint64_t cutoff = m.kill_wall_ns - 1'000'000'000ull;
-  std::size_t expected = 0, missing = 0;
+  std::size_t expected = 0, missing = 0, missing_reported_lost = 0;
   std::string first_missing;
   for (const auto& [topic, list] : clean.messages) {
+    std::size_t missing_here = 0;
     std::multiset<std::string> have;
     const auto k = killed.messages.find(topic);
     if (k != killed.messages.end()) {
@@ -107,15 +130,28 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
       ++expected;
       const auto it = have.find(msg.data);
       if (it == have.end()) {
-        if (missing++ == 0)
-          first_missing = topic + " at log time " + std::to_string(msg.log_time_ns);
+        ++missing_here;
       } else {
         have.erase(it);
       }
     }
+    const auto lost = reported_lost.find(topic);
+    const std::size_t allowed = lost == reported_lost.end() ? 0 : lost->second;
+    const std::size_t excused = std::min(missing_here, allowed);
+    missing_reported_lost += excused;
+    if (missing_here > excused && missing == 0) first_missing = topic;
+    missing += missing_here - excused;
   }
   EXPECT_GT(expected, 5000u) << "the kill came too early to test anything";
-  EXPECT_EQ(missing, 0u) << "of " << expected << "; first: " << first_missing;
+  EXPECT_EQ(missing, 0u) << "of " << expected << " not in the killed file and not reported lost; "
+                         << "first topic: " << first_missing;
+  // Losses are the exception: the control writers keep 200 samples for repairs.
+  EXPECT_LE(missing_reported_lost * 50, expected)
+      << missing_reported_lost << " of " << expected << " reported lost by the killed recorder";
+  if (missing_reported_lost > 0) {
+    std::printf("%zu of %zu messages were never delivered to the killed recorder (it said so)\n",
+                missing_reported_lost, expected);
+  }
 
   // The simulator numbers its samples: no hole up to the newest sample in the killed file.
   for (const char* topic : {"sim/truth", "sim/nav_raw"}) {
