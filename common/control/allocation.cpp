@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace usv::control {
 namespace {
@@ -44,6 +45,52 @@ Vector3 least_squares_step(const model::Matrix3& jacobian, const Vector3& residu
     return Eigen::CompleteOrthogonalDecomposition<model::Matrix3>(masked).solve(masked_residual);
   }
   return cholesky.solve(masked.transpose() * masked_residual);
+}
+
+// The step of the linearised, bound-constrained problem: min |J step - r| over the rows in use
+// with each demand that sits on a bound either held there (its step zero) or free to move
+// inward only. With at most three demands every choice of the held set is tried, and the one
+// with the least linearised cost whose free demands on a bound do not point outward is taken:
+// the KKT point of the linearised problem. Holding a demand only because the unconstrained
+// step pushes it out (one pass at a time) can hold one that the others' saturation would have
+// pulled back in, and the iteration then stops at a corner that is not the minimum of eq. 2.5.
+// Sets `free` to the demands that move.
+Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual, const Vector3& demand,
+                     const Vector3& lower, const Vector3& upper, const std::array<bool, 3>& rows,
+                     const std::array<bool, 3>& usable, std::array<bool, 3>& free) {
+  std::array<bool, 3> at_upper{}, at_lower{};
+  for (int col = 0; col < 3; ++col) {
+    at_upper[col] = usable[col] && demand[col] >= upper[col] - 1e-12;
+    at_lower[col] = usable[col] && demand[col] <= lower[col] + 1e-12;
+  }
+  const Vector3 row_mask(rows[0] ? 1.0 : 0.0, rows[1] ? 1.0 : 0.0, rows[2] ? 1.0 : 0.0);
+  Vector3 best_step = Vector3::Zero();
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::array<bool, 3> best_free = usable;
+  for (int held = 0; held < 8; ++held) {  // fewest held first: ties keep more demands free
+    std::array<bool, 3> trial = usable;
+    bool valid = true;
+    for (int col = 0; col < 3; ++col) {
+      if ((held >> col & 1) == 0) continue;
+      if (!at_upper[col] && !at_lower[col]) valid = false;  // only a demand on a bound is held
+      trial[col] = false;
+    }
+    if (!valid) continue;
+    const Vector3 step = least_squares_step(jacobian, residual, rows, trial);
+    for (int col = 0; col < 3; ++col) {
+      if (trial[col] && ((at_upper[col] && step[col] > 0.0) || (at_lower[col] && step[col] < 0.0)))
+        valid = false;
+    }
+    if (!valid) continue;
+    const double cost = row_mask.cwiseProduct(jacobian * step - residual).squaredNorm();
+    if (cost < best_cost * (1.0 - 1e-12)) {
+      best_cost = cost;
+      best_step = step;
+      best_free = trial;
+    }
+  }
+  free = best_free;
+  return best_step;
 }
 
 // The root d of k_lin d + k_quad |d| d = target, a strictly increasing function of d when
@@ -111,23 +158,8 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
     result.iterations = iteration + 1;
     const Vector3 residual = force_ref - model.thrust(demand);
     const model::Matrix3 jacobian = model.thrust_jacobian(demand);
-    // Active set: demands on a bound whose unconstrained step would push them further out.
     std::array<bool, 3> free = usable;
-    Vector3 step = Vector3::Zero();
-    for (int pass = 0; pass < 3; ++pass) {
-      step = least_squares_step(jacobian, residual, rows, free);
-      bool changed = false;
-      for (int col = 0; col < 3; ++col) {
-        if (!free[col]) continue;
-        const bool at_upper = demand[col] >= upper[col] - 1e-12 && step[col] > 0.0;
-        const bool at_lower = demand[col] <= lower[col] + 1e-12 && step[col] < 0.0;
-        if (at_upper || at_lower) {
-          free[col] = false;
-          changed = true;
-        }
-      }
-      if (!changed) break;
-    }
+    const Vector3 step = bounded_step(jacobian, residual, demand, lower, upper, rows, usable, free);
     // Damped step: halve until the cost does not grow (f has kinks at x_d = 0).
     Vector3 candidate = demand;
     double candidate_cost = cost;

@@ -22,6 +22,7 @@
 // Participant::wait_for_data()), or give Options::on_sample, which is called on the DDS
 // listener thread for each accepted sample (then do not poll). ReaderEvent callbacks run on
 // DDS threads too; keep them short and thread-safe.
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <mutex>
@@ -97,8 +98,13 @@ class Subscriber {
   }
 
   ~Subscriber() {
+    // No callback may run on a half-destroyed Subscriber, yet delete_datareader waits for a
+    // Fast DDS callback that is in progress (it holds the reader's lock), so it must not be
+    // called with callback_mutex_ held: a callback waiting for that mutex would never return.
+    // Callbacks that come now see closing_ and return at once.
+    closing_ = true;
     reader_->set_listener(nullptr);
-    std::lock_guard<std::mutex> wait_for_callbacks(callback_mutex_);
+    { std::lock_guard<std::mutex> wait_for_a_running_callback(callback_mutex_); }
     participant_.subscriber()->delete_datareader(reader_);
   }
   Subscriber(const Subscriber&) = delete;
@@ -175,6 +181,7 @@ class Subscriber {
     explicit Listener(Subscriber& owner) : owner_(owner) {}
     void on_data_available(eprosima::fastdds::dds::DataReader*) override {
       std::lock_guard<std::mutex> lock(owner_.callback_mutex_);
+      if (owner_.closing_) return;
       owner_.participant_.notify_data();
       if (!owner_.options_.on_sample) return;
       while (auto sample = owner_.take_next()) owner_.options_.on_sample(*sample);
@@ -183,6 +190,7 @@ class Subscriber {
         eprosima::fastdds::dds::DataReader*,
         const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
       std::lock_guard<std::mutex> lock(owner_.callback_mutex_);
+      if (owner_.closing_) return;
       ReaderEvent event{ReaderEvent::Kind::kDeadlineMissed, owner_.topic_name_, 0, {}};
       {
         std::lock_guard<std::mutex> counters_lock(owner_.mutex_);
@@ -197,6 +205,7 @@ class Subscriber {
         eprosima::fastdds::dds::DataReader*,
         const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
       std::lock_guard<std::mutex> lock(owner_.callback_mutex_);
+      if (owner_.closing_) return;
       std::vector<ReaderEvent> events;
       {
         std::lock_guard<std::mutex> counters_lock(owner_.mutex_);
@@ -228,6 +237,7 @@ class Subscriber {
         eprosima::fastdds::dds::DataReader*,
         const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override {
       std::lock_guard<std::mutex> lock(owner_.callback_mutex_);
+      if (owner_.closing_) return;
       ReaderEvent event{ReaderEvent::Kind::kIncompatibleQos, owner_.topic_name_, 0,
                         "QoS policy id " + std::to_string(status.last_policy_id)};
       {
@@ -332,6 +342,7 @@ class Subscriber {
   mutable std::mutex mutex_;   // counters_, ever_accepted_, startup_fired_
   std::mutex take_mutex_;      // one take at a time
   std::mutex callback_mutex_;  // held while a listener callback runs
+  std::atomic<bool> closing_{false};  // set by the destructor: callbacks do nothing
   ReaderCounters counters_;
   SampleGate gate_;  // under mutex_
   bool ever_accepted_ = false;

@@ -71,8 +71,11 @@ class RawTopicRecorder : public fdds::DataReaderListener {
     }
   }
   ~RawTopicRecorder() override {
+    // As dds::Subscriber's destructor: delete_datareader waits for a running callback, so it
+    // is not called with callback_mutex_ held.
+    closing_ = true;
     reader_->set_listener(nullptr);
-    std::lock_guard<std::mutex> lock(callback_mutex_);
+    { std::lock_guard<std::mutex> wait_for_a_running_callback(callback_mutex_); }
     participant_.subscriber()->delete_datareader(reader_);
   }
 
@@ -88,6 +91,7 @@ class RawTopicRecorder : public fdds::DataReaderListener {
 
   void on_data_available(fdds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(callback_mutex_);
+    if (closing_) return;
     dds::RawSample sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) ==
@@ -113,6 +117,7 @@ class RawTopicRecorder : public fdds::DataReaderListener {
   fdds::DataReader* reader_ = nullptr;
   std::mutex callback_mutex_;
   std::atomic<std::uint64_t> lost_{0};
+  std::atomic<bool> closing_{false};
 };
 
 int run(const adapter::ServiceOptions& options, const std::string& output) {

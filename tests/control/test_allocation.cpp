@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "control/allocation.hpp"
 #include "core/random.hpp"
@@ -130,4 +131,87 @@ TEST(Allocation, SurgeYawResultIsTheBoundedLeastSquaresMinimum) {
   // Both ways of solving were exercised.
   EXPECT_GT(closed_form, 20);
   EXPECT_GT(iterated, 5);
+}
+
+namespace {
+// The least cost of eq. 2.5 (all three rows) on a grid of feasible demands, refined by a finer
+// grid around the best coarse point: an upper bound of the true minimum.
+double full_grid_minimum(const model::HydroModel& model, const Vector3& ref,
+                         const control::DemandLimits& limits) {
+  auto cost = [&](const Vector3& demand) { return (ref - model.thrust(demand)).squaredNorm(); };
+  const Vector3 lo = limits.lower(), hi = limits.upper();
+  constexpr int kCoarse = 40;
+  double best = 1e300;
+  Vector3 best_demand = Vector3::Zero();
+  for (int a = 0; a <= kCoarse; ++a) {
+    for (int b = 0; b <= kCoarse; ++b) {
+      for (int c = 0; c <= kCoarse; ++c) {
+        const Vector3 d(lo.x() + (hi.x() - lo.x()) * a / kCoarse,
+                        lo.y() + (hi.y() - lo.y()) * b / kCoarse,
+                        lo.z() + (hi.z() - lo.z()) * c / kCoarse);
+        const double value = cost(d);
+        if (value < best) {
+          best = value;
+          best_demand = d;
+        }
+      }
+    }
+  }
+  const Vector3 cell = (hi - lo) / kCoarse;
+  const Vector3 centre = best_demand;
+  for (int a = -10; a <= 10; ++a) {
+    for (int b = -10; b <= 10; ++b) {
+      for (int c = -10; c <= 10; ++c) {
+        Vector3 d = centre + Vector3(a * cell.x(), b * cell.y(), c * cell.z()) / 10.0;
+        d = d.cwiseMax(lo).cwiseMin(hi);
+        best = std::min(best, cost(d));
+      }
+    }
+  }
+  return best;
+}
+}  // namespace
+
+TEST(Allocation, FullModeResultIsNoWorseThanAFineGridEvenWhenSeveralDemandsSaturate) {
+  // Eq. 2.5 with all three rows and all three demands bounded: the result's cost must not
+  // exceed a grid's. The first case was found stuck at the corner (-69.9, 80, 80) (cost
+  // 127 123) while (-70, 67, 80) costs 124 681: a demand held on its bound that the others'
+  // saturation pulls back inside.
+  core::RandomStream random(23, 1);
+  const control::DemandLimits near{60.0, 30.0, 60.0, 10.0};
+  struct Case {
+    model::HydroParams params;
+    control::DemandLimits limits;
+    Vector3 ref;
+  };
+  std::vector<Case> cases{
+      {model::submerged_stinger_table_2_2(), kBounds, Vector3(-814.7, -367.0, 791.4)}};
+  for (const auto& params :
+       {model::raised_stinger_table_2_3(), model::submerged_stinger_table_2_2()}) {
+    for (const control::DemandLimits& limits : {kBounds, near}) {
+      for (int i = 0; i < 25; ++i) {
+        cases.push_back({params, limits,
+                         Vector3(random.uniform(-2500, 2500), random.uniform(-800, 800),
+                                 random.uniform(-1500, 1500))});
+      }
+    }
+  }
+  int saturated_two = 0;
+  for (const Case& c : cases) {
+    const model::HydroModel model(c.params);
+    const auto result = control::allocate(model, c.ref, c.limits, AllocationMode::kFull);
+    const double cost = (c.ref - model.thrust(result.demand_pct)).squaredNorm();
+    EXPECT_LE(cost, full_grid_minimum(model, c.ref, c.limits) * (1.0 + 1e-6) + 1e-9)
+        << "ref " << c.ref.transpose() << " demand " << result.demand_pct.transpose();
+    const Vector3 lo = c.limits.lower(), hi = c.limits.upper();
+    EXPECT_TRUE((result.demand_pct.array() >= lo.array() - 1e-12).all() &&
+                (result.demand_pct.array() <= hi.array() + 1e-12).all());
+    int on_bound = 0;
+    for (int col = 0; col < 3; ++col) {
+      if (result.demand_pct[col] >= hi[col] - 1e-9 || result.demand_pct[col] <= lo[col] + 1e-9)
+        ++on_bound;
+    }
+    if (on_bound >= 2) ++saturated_two;
+  }
+  EXPECT_GT(saturated_two, 10) << "too few cases with two demands on their bounds";
 }
