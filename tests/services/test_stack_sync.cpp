@@ -65,7 +65,10 @@ TEST(StackSync, NormalScenarioFullRecoveryEndsRecovered) {
 /// Runs `scenario` (a file in config/scenarios) with `seed` in lockstep and through the stack in
 /// synchronous mode, and checks that both fly the same mission: the same phase changes at the
 /// same ticks, the same trajectory to round-off, as many plans, no demand outside the bounds.
-void expect_stack_flies_the_lockstep_mission(const std::string& scenario, std::uint64_t seed) {
+// `tolerance_m`, `tolerance_deg`: see the trajectory comparison below.
+void expect_stack_flies_the_lockstep_mission(const std::string& scenario, std::uint64_t seed,
+                                             double tolerance_m = 1e-6,
+                                             double tolerance_deg = 1e-5) {
   const lockstep::RunSetup setup = lockstep_setup(kConfig + "scenarios/" + scenario + ".yaml");
   std::vector<LockstepTick> ticks;
   const lockstep::RunResult reference = lockstep_run(setup, seed, ticks);
@@ -123,8 +126,8 @@ void expect_stack_flies_the_lockstep_mission(const std::string& scenario, std::u
       worst_deg);
   EXPECT_GT(compared, ticks.size() * 9 / 10);
   const std::string out = stack.output();
-  EXPECT_LT(worst_m, 1e-6) << out.substr(out.size() > 6000 ? out.size() - 6000 : 0);
-  EXPECT_LT(worst_deg, 1e-5);
+  EXPECT_LT(worst_m, tolerance_m) << out.substr(out.size() > 6000 ? out.size() - 6000 : 0);
+  EXPECT_LT(worst_deg, tolerance_deg);
   std::size_t checked = 0;
   EXPECT_EQ(demands_outside_bounds(recording, checked), "");
 }
@@ -134,9 +137,16 @@ TEST(StackSync, SameSeedGivesTheLockstepMission) {
 }
 
 // With the OMPL planner the lockstep runner replans when the AUV drifts or turns or the USV
-// is off the path; guidance's replan policy and the planner service must do the same.
+// is off the path; guidance's replan policy and the planner service must do the same: the
+// same plans for the same ticks, the same phase changes at the same ticks. The AUV drifts in
+// this scenario (in normal_ompl the USV keeps to its path and the AUV stays put: no seed in
+// 1..300 replans there). The trajectory is compared to 0.1 m, not 1 um: the stack's AUV fixes
+// pass through geodetic coordinates (last-bit differences, see above), and for a drifting AUV
+// these reach the planner's inputs; the tree search turns a last-bit change of its goal into
+// a path a few um different (measured 4.5e-6 m 0.7 s after the first replan), which the
+// closed loop carries to a few cm (measured 0.027 m, 0.11 deg).
 TEST(StackSync, OmplPlannerReplansAsInLockstep) {
-  const lockstep::RunSetup setup = lockstep_setup(kConfig + "scenarios/normal_ompl.yaml");
+  const lockstep::RunSetup setup = lockstep_setup(kConfig + "scenarios/drifting_ompl.yaml");
   // A seed whose mission replans at least once (more plans than TRANSIT entries).
   std::uint64_t seed = 0;
   for (std::uint64_t candidate = 1; candidate <= 30 && seed == 0; ++candidate) {
@@ -146,7 +156,7 @@ TEST(StackSync, OmplPlannerReplansAsInLockstep) {
     if (r.plans > transit_entries) seed = candidate;
   }
   ASSERT_NE(seed, 0u) << "no seed in 1..30 replans in lockstep";
-  expect_stack_flies_the_lockstep_mission("normal_ompl", seed);
+  expect_stack_flies_the_lockstep_mission("drifting_ompl", seed, 0.1, 0.5);
 }
 
 }  // namespace
