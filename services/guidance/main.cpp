@@ -112,19 +112,6 @@ int run(const adapter::ServiceOptions& options) {
     }
     for (const msg::NavState& n : nav.take_all()) {
       const core::TimeNs t = n.stamp_ns();
-      // Synchronous mode: a plan asked for at an earlier tick is followed from the next tick,
-      // as in lockstep (lockstep/runner.cpp sets it before the next step), however long the
-      // planner takes; in real time it is applied whenever it arrives.
-      if (service.sync() && plan_request_ns >= 0 && plan_request_ns < t &&
-          applied_plan_for_ns != plan_request_ns && mission.phase() == mission::Phase::kTransit) {
-        adapter::wait_until(
-            service,
-            [&] {
-              apply_plans();
-              return applied_plan_for_ns == plan_request_ns;
-            },
-            service.input_wait());
-      }
       // auv/state k comes from the tracker, which runs on the same nav/state k.
       adapter::wait_until(
           service,
