@@ -339,9 +339,9 @@ class Subscriber {
   std::chrono::steady_clock::time_point created_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 
-  mutable std::mutex mutex_;   // counters_, ever_accepted_, startup_fired_
-  std::mutex take_mutex_;      // one take at a time
-  std::mutex callback_mutex_;  // held while a listener callback runs
+  mutable std::mutex mutex_;          // counters_, ever_accepted_, startup_fired_
+  std::mutex take_mutex_;             // one take at a time
+  std::mutex callback_mutex_;         // held while a listener callback runs
   std::atomic<bool> closing_{false};  // set by the destructor: callbacks do nothing
   ReaderCounters counters_;
   SampleGate gate_;  // under mutex_
