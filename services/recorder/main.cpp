@@ -80,7 +80,8 @@ class RawTopicRecorder : public fdds::DataReaderListener {
   }
 
   // A sample this reader will never get: the writer no longer held it when the reader asked
-  // for a repair. Counted, reported and left out; the recording says nothing false.
+  // for a repair (Fast DDS also counts, for a volatile reader, what a writer wrote before the
+  // match). Counted, reported and left out; the recording says nothing false.
   void on_sample_lost(fdds::DataReader* /*reader*/, const fdds::SampleLostStatus& status) override {
     if (status.total_count_change > 0) {
       lost_.fetch_add(static_cast<std::uint64_t>(status.total_count_change));
@@ -180,7 +181,8 @@ int run(const adapter::ServiceOptions& options, const std::string& output) {
       if (lost == lost_reported[i]) continue;
       lost_reported[i] = lost;
       service.log("samples lost on '" + readers[i]->topic() + "': " + std::to_string(lost) +
-                  " in total (never received: gone from the writer before a repair)");
+                  " in total (never received: gone from the writer before a repair, or "
+                  "written before this recorder matched the writer)");
     }
     service.set_counter("samples_lost", total);
   };
