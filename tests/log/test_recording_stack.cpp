@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -111,15 +112,27 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
   // before the cutoff is in its output before the kill). (The recorders' own health reports
   // differ by nature.)
   const std::map<std::string, std::size_t> reported_lost = lost_samples_in(m.recorder_output);
+  //
+  // A volatile reader gets only what its writer wrote after the two matched, and the two
+  // recorders match each writer at their own moment of discovery: the jet gateway publishes
+  // from its start, before the stack clock runs, so under load one recorder can match it a
+  // second later than the other. Reliable delivery keeps the writer's order, so a message
+  // the killed recorder lacks that the clean one logged before the killed one's first
+  // message on that topic was written before the killed recorder matched the writer; those
+  // are counted apart (and bounded), not as losses.
   const std::uint64_t cutoff = m.kill_wall_ns - 1'000'000'000ull;
-  std::size_t expected = 0, missing = 0, missing_reported_lost = 0;
+  std::size_t expected = 0, missing = 0, missing_reported_lost = 0, before_match = 0;
   std::string first_missing;
   for (const auto& [topic, list] : clean.messages) {
     std::size_t missing_here = 0;
     std::multiset<std::string> have;
+    std::uint64_t first_in_killed_ns = std::numeric_limits<std::uint64_t>::max();
     const auto k = killed.messages.find(topic);
     if (k != killed.messages.end()) {
-      for (const mcap::Message& msg : k->second) have.insert(msg.data);
+      for (const mcap::Message& msg : k->second) {
+        have.insert(msg.data);
+        first_in_killed_ns = std::min(first_in_killed_ns, msg.log_time_ns);
+      }
     }
     for (const mcap::Message& msg : list) {
       if (msg.log_time_ns >= cutoff) continue;
@@ -129,11 +142,22 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
       }
       ++expected;
       const auto it = have.find(msg.data);
-      if (it == have.end()) {
-        ++missing_here;
-      } else {
+      if (it != have.end()) {
         have.erase(it);
+        continue;
       }
+      const double before_kill_s = static_cast<double>(m.kill_wall_ns - msg.log_time_ns) * 1e-9;
+      if (msg.log_time_ns < first_in_killed_ns) {
+        ++before_match;
+        std::printf(
+            "written before the killed recorder matched its writer: %s, stamp %.3f s, "
+            "logged %.3f s before the kill\n",
+            topic.c_str(), static_cast<double>(msg.publish_time_ns) * 1e-9, before_kill_s);
+        continue;
+      }
+      ++missing_here;
+      std::printf("not in the killed file: %s, stamp %.3f s, logged %.3f s before the kill\n",
+                  topic.c_str(), static_cast<double>(msg.publish_time_ns) * 1e-9, before_kill_s);
     }
     const auto lost = reported_lost.find(topic);
     const std::size_t allowed = lost == reported_lost.end() ? 0 : lost->second;
@@ -143,6 +167,8 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
     missing += missing_here - excused;
   }
   EXPECT_GT(expected, 5000u) << "the kill came too early to test anything";
+  // Discovery takes a moment, not the mission: at most 3 s of the gateway's two 10 Hz topics.
+  EXPECT_LE(before_match, 60u) << "messages written before the killed recorder matched";
   EXPECT_EQ(missing, 0u) << "of " << expected << " not in the killed file and not reported lost; "
                          << "first topic: " << first_missing;
   // Losses are the exception: the control writers keep 200 samples for repairs.
