@@ -82,6 +82,12 @@ Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual, co
         valid = false;
     }
     if (!valid) continue;
+    if (held == 0) {
+      // Nothing held and nothing pushed outward: the unconstrained least-squares step is
+      // feasible, and no held set can do better than it.
+      free = trial;
+      return step;
+    }
     const double cost = row_mask.cwiseProduct(jacobian * step - residual).squaredNorm();
     if (cost < best_cost * (1.0 - 1e-12)) {
       best_cost = cost;
