@@ -39,6 +39,7 @@ add_executable(bench_chain_latency bench_chain_latency.cpp)
 target_link_libraries(bench_chain_latency PRIVATE usv_adapter usv_sim usv_geodesy usv_cli
                                                   usv_warnings)
 target_compile_definitions(bench_chain_latency PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_chain_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 set(USV_BENCH_SERVICES usv-nav-ingest usv-auv-tracker usv-planner usv-guidance usv-controller
                        usv-jet-gateway usv-simulator usv-recorder usv-stack usv-campaign)
 

@@ -48,6 +48,7 @@
 #include "geodesy/geodesy.hpp"
 #include "lockstep/initial.hpp"
 #include "sim/simulator.hpp"
+#include "support/stall_probe.hpp"
 
 namespace usv {
 namespace {
@@ -190,6 +191,19 @@ int run(const ProbeOptions& o) {
     std::vector<Clock::time_point> sent(static_cast<std::size_t>(total));
     const auto period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));
+    // Machine stalls (the host stopping this virtual machine) against the stack's own misses:
+    // a probe above every process of the chain, late by half a loop period or more.
+    const auto loop_period_us = static_cast<long>(1e6 / o.rate_hz);
+    test::StallProbe probe(std::min(99, std::max(o.rt_priority, 20) + 10),
+                           std::chrono::microseconds(loop_period_us / 2),
+                           std::chrono::microseconds(std::min(10'000L, loop_period_us / 2)));
+    std::map<std::string, std::uint64_t> misses_seen;
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> miss_reports;  // wall ns, rise
+    auto wall_ns = [] {
+      return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                            std::chrono::system_clock::now().time_since_epoch())
+                                            .count());
+    };
     auto next = Clock::now();
     model::Vector3 held_demand = model::Vector3::Zero();
     double last_fraction = -1.0;
@@ -240,7 +254,14 @@ int run(const ProbeOptions& o) {
       for (const msg::StingerCommand& s : stinger_commands.take_all()) {
         command = adapter::to_sim(s.request());
       }
-      for (const msg::Health& h : health_reader.take_all()) health[h.service().to_string()] = h;
+      for (const msg::Health& h : health_reader.take_all()) {
+        std::uint64_t& seen_misses = misses_seen[h.service().to_string()];
+        if (h.deadline_misses() > seen_misses) {
+          miss_reports.emplace_back(wall_ns(), h.deadline_misses() - seen_misses);
+          seen_misses = h.deadline_misses();
+        }
+        health[h.service().to_string()] = h;
+      }
       // One tick of chain latency, as usv-simulator: the answer to k-1 acts over tick k.
       simulator.step(held_demand, command);
       std::lock_guard<std::mutex> lock(mutex);
@@ -290,6 +311,28 @@ int run(const ProbeOptions& o) {
         percentile(latency_ms, 0.999), latency_ms.empty() ? 0.0 : latency_ms.back(), over_period,
         static_cast<unsigned long long>(misses), static_cast<unsigned long long>(trips));
     std::printf("deadline misses by service:%s\n", per_service.c_str());
+    // A miss is counted 150 ms of stack time after the last sample and reported at the next
+    // health report (1 s of stack time): within 1 s of wall time plus that of a stall.
+    const std::vector<test::StallProbe::Stall> stalls = probe.stop();
+    const auto window_ns =
+        static_cast<std::uint64_t>(1e9 + 1e9 / (o.rate_hz * initial.sim_params.io_period_s));
+    std::uint64_t after_stalls = 0;
+    for (const auto& [reported_ns, rise] : miss_reports) {
+      for (const test::StallProbe::Stall& stall : stalls) {
+        if (stall.woke_wall_ns <= reported_ns && stall.woke_wall_ns + window_ns >= reported_ns) {
+          after_stalls += rise;
+          break;
+        }
+      }
+    }
+    double longest_stall_ms = 0.0;
+    for (const test::StallProbe::Stall& stall : stalls)
+      longest_stall_ms = std::max(longest_stall_ms, stall.late_s * 1e3);
+    std::printf(
+        "machine_stalls=%zu longest_stall_ms=%.1f misses_after_stalls=%llu probe_realtime=%d "
+        "(a SCHED_FIFO probe above the chain, late by over %.1f ms)\n",
+        stalls.size(), longest_stall_ms, static_cast<unsigned long long>(after_stalls),
+        probe.realtime() ? 1 : 0, loop_period_us / 2e3);
     if (latency_ms.empty()) exit_code = 1;
   }
   stop_children();

@@ -73,6 +73,12 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
     figures = dict(zip(keys, (float(v) for v in match.groups())))
     by_service = re.search(r"deadline misses by service: (.*)", out)
     figures["by_service"] = by_service.group(1).strip() if by_service else ""
+    stalls = re.search(r"machine_stalls=(\S+) longest_stall_ms=(\S+) misses_after_stalls=(\S+) "
+                       r"probe_realtime=(\S+)", out)
+    figures["stalls"] = (f"; {stalls.group(1)} machine stalls seen by a probe above the chain "
+                         f"(longest {stalls.group(2)} ms), {stalls.group(3)} misses right after "
+                         f"one" + ("" if stalls.group(4) == "1" else " (probe not real-time)")
+                         if stalls else "")
     return figures
 
 
@@ -155,7 +161,8 @@ def main():
             f"SCHED_FIFO {args.rt_priority}",
             f"p50 {lat['p50']:.2f} / p99 {lat['p99']:.2f} / p99.9 {lat['p999']:.2f} / max "
             f"{lat['max']:.2f} ms, {lat['misses']:.0f} deadline misses ({lat['by_service']}), "
-            f"{lat['trips']:.0f} gateway trips, {lat['unanswered']:.0f} unanswered", "0 misses",
+            f"{lat['trips']:.0f} gateway trips, {lat['unanswered']:.0f} unanswered{lat['stalls']}",
+            "0 misses",
             lat["misses"] == 0 and lat["unanswered"] == 0)
     else:
         sim = benchmark_json(os.path.join(bin_dir, "bench_simulator"))
@@ -195,7 +202,7 @@ def main():
             row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
                 f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
                 f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
-                f"{lat['unanswered']:.0f} unanswered", f"p99 <= {limit:g} ms",
+                f"{lat['unanswered']:.0f} unanswered{lat['stalls']}", f"p99 <= {limit:g} ms",
                 lat["p99"] <= limit)
 
         folder = tempfile.mkdtemp(prefix="usv-bench-")

@@ -1,6 +1,6 @@
 #pragma once
 // Watches the machine, not the stack: a thread under SCHED_FIFO above the stack's priority
-// that sleeps 10 ms at a time and notes every wake-up later than a threshold. When such a
+// that sleeps a short period at a time and notes every wake-up later than a threshold. When such a
 // thread is held up, no process of the stack can have run either (the kernel or the host
 // stopped the machine), so a real-time test can tell a deadline miss caused by the stack from
 // one caused by a machine stall, and still fail on the first kind.
@@ -20,11 +20,14 @@ class StallProbe {
  public:
   struct Stall {
     std::uint64_t woke_wall_ns = 0;  // system clock when the probe ran again
-    double late_s = 0.0;             // how much later than its 10 ms sleep asked
+    double late_s = 0.0;             // how much later than its sleep asked
   };
 
-  StallProbe(int rt_priority, std::chrono::milliseconds threshold)
-      : threshold_(threshold), thread_([this, rt_priority] { run(rt_priority); }) {}
+  StallProbe(int rt_priority, std::chrono::microseconds threshold,
+             std::chrono::microseconds period = std::chrono::milliseconds(10))
+      : threshold_(threshold),
+        period_(period),
+        thread_([this, rt_priority] { run(rt_priority); }) {}
   ~StallProbe() { stop(); }
   StallProbe(const StallProbe&) = delete;
   StallProbe& operator=(const StallProbe&) = delete;
@@ -44,8 +47,7 @@ class StallProbe {
     sched_param param{};
     param.sched_priority = rt_priority;
     realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
-    const auto period = std::chrono::milliseconds(10);
-    auto next = std::chrono::steady_clock::now() + period;
+    auto next = std::chrono::steady_clock::now() + period_;
     while (running_) {
       std::this_thread::sleep_until(next);
       const auto now = std::chrono::steady_clock::now();
@@ -58,11 +60,12 @@ class StallProbe {
                                            .count()),
             std::chrono::duration<double>(late).count()});
       }
-      next = now + period;
+      next = now + period_;
     }
   }
 
-  const std::chrono::milliseconds threshold_;
+  const std::chrono::microseconds threshold_;
+  const std::chrono::microseconds period_;
   std::atomic<bool> running_{true};
   std::atomic<bool> realtime_{false};
   std::mutex mutex_;
