@@ -33,11 +33,18 @@ def say(text):
     print(f"[bench-table] {text}", flush=True)
 
 
-def benchmark_json(binary, *arguments):
-    """Runs a Google Benchmark executable and returns its benchmarks by name."""
+def benchmark_run(binary, *arguments):
+    """Runs a Google Benchmark executable: its benchmarks by name, and what it printed before
+    the JSON (bench_recorder prints the figures of a stack run there)."""
     out = subprocess.run([binary, "--benchmark_format=json", *arguments], check=True,
                          capture_output=True, text=True).stdout
-    return {b["name"]: b for b in json.loads(out)["benchmarks"]}
+    start = out.find("\n{") + 1 if not out.startswith("{") else 0
+    return {b["name"]: b for b in json.loads(out[start:])["benchmarks"]}, out[:start]
+
+
+def benchmark_json(binary, *arguments):
+    """Runs a Google Benchmark executable and returns its benchmarks by name."""
+    return benchmark_run(binary, *arguments)[0]
 
 
 class CpuHog:
@@ -249,11 +256,16 @@ def main():
         built = subprocess.run(["cmake", "--build", args.build, "--target", "bench_recorder"],
                                capture_output=True).returncode == 0
         if built and os.path.exists(recorder):
-            rec = benchmark_json(recorder)
-            rates = [f"{value:.3g} ({name.split('/')[0]})" for name, b in rec.items()
-                     for key, value in b.items()
-                     if key.endswith("per_s") and ("message" in key or "msg" in key)]
-            row("recorder messages/s", " / ".join(rates) if rates else "n/a")
+            rec, preamble = benchmark_run(recorder)
+            stack = re.search(r"(\d+) messages/s, (\S+) kB/s\s+RECORDING SIZE: (\S+) MB per hour",
+                              preamble)
+            if stack:
+                row("recorder, full stack run (synchronous, normal)",
+                    f"{stack.group(1)} messages/s, {stack.group(2)} kB/s, "
+                    f"{stack.group(3)} MB per hour of mission")
+            rates = [f"{b['items_per_second']:.3g} ({name.split('/')[0]})"
+                     for name, b in rec.items() if "items_per_second" in b]
+            row("recorder sustained messages/s (wall)", " / ".join(rates) if rates else "n/a")
         else:
             row("recorder messages/s", "n/a")
 
