@@ -99,33 +99,73 @@ Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual, co
   return best_step;
 }
 
-// The root d of k_lin d + k_quad |d| d = target, a strictly increasing function of d when
-// k_lin > 0 and k_quad >= 0: sgn(t) 2|t| / (k_lin + sqrt(k_lin^2 + 4 k_quad |t|)), the
-// quadratic formula in the form without cancellation.
-double invert_odd_quadratic(double k_lin, double k_quad, double target) {
+// The root d of k_lin d + k_quad |d| d = target on the branch through zero, where the function
+// rises (k_lin > 0): sgn(t) 2|t| / (k_lin + sqrt(k_lin^2 + 4 k_quad |t|)), the quadratic formula
+// in the form without cancellation. A negative k_quad (table 2.2's k6) bends the branch over at
+// |d| = k_lin / (2 |k_quad|); a target beyond its top has no root there and gives false.
+bool invert_odd_quadratic(double k_lin, double k_quad, double target, double& root) {
   const double t = std::abs(target);
-  const double d = 2.0 * t / (k_lin + std::sqrt(k_lin * k_lin + 4.0 * k_quad * t));
-  return target < 0.0 ? -d : d;
+  const double discriminant = k_lin * k_lin + 4.0 * k_quad * t;
+  if (!(k_lin > 0.0) || discriminant < 0.0) return false;
+  const double d = 2.0 * t / (k_lin + std::sqrt(discriminant));
+  root = target < 0.0 ? -d : d;
+  return true;
 }
 
-// The surge-yaw allocation (section 2.1.1, y_d = 0) in closed form where it has one. With
-// y_d = 0, eq. 2.2/2.3 give X = k0 x + k1 |x| x (x = k9 x_d for x_d >= 0, else x_d) and
-// N = k5 n_d + k6 |n_d| n_d + k7 x. X depends on x_d alone, so the x_d matching X_ref, clamped
-// to its bounds, minimises the X residual whatever n_d is; when the n_d that then zeroes the N
-// residual lies within its bounds, the pair is the unique minimiser of eq. 2.5, the point the
-// Gauss-Newton iteration below converges to. Otherwise (n_d saturates and the two residuals
-// trade off through k7), or with gains for which f is not monotone, it returns false and the
-// iteration decides.
-bool surge_yaw_closed_form(const model::HydroParams& p, const Vector3& force_ref,
-                           const Vector3& lower, const Vector3& upper, Vector3& demand) {
-  if (!(p.k0 > 0.0 && p.k1 >= 0.0 && p.k5 > 0.0 && p.k6 >= 0.0 && p.k9 > 0.0)) return false;
-  const double x_scaled = invert_odd_quadratic(p.k0, p.k1, force_ref.x());
+// The sway and yaw demands that zero the Y and N residuals of eq. 2.5 with the surge demand
+// fixed: g(y) + k4 n = Y_ref and h(n) + k8 y = N_ref - k7 x, g and h eq. 2.2's odd quadratics.
+// The map's Jacobian [[g', k4], [k8, h']] has positive principal minors wherever g', h' > 0 and
+// k4 k8 < g' h' (tables 2.2/2.3: k4 k8 < 0), so the root is unique (Gale-Nikaido) and Newton's
+// method, started from the decoupled inverses, converges to it. False when it does not within
+// the iterations allowed, or when a Jacobian loses that property on the way.
+bool sway_yaw_root(const model::HydroParams& p, double sway_ref, double yaw_ref, double& y,
+                   double& n) {
+  if (!invert_odd_quadratic(p.k2, p.k3, sway_ref, y) ||
+      !invert_odd_quadratic(p.k5, p.k6, yaw_ref, n)) {
+    return false;
+  }
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const double g_slope = p.k2 + 2.0 * p.k3 * std::abs(y);
+    const double h_slope = p.k5 + 2.0 * p.k6 * std::abs(n);
+    const double det = g_slope * h_slope - p.k4 * p.k8;
+    if (!(g_slope > 0.0 && h_slope > 0.0 && det > 0.0)) return false;
+    const double ry = sway_ref - (p.k2 * y + p.k3 * std::abs(y) * y + p.k4 * n);
+    const double rn = yaw_ref - (p.k5 * n + p.k6 * std::abs(n) * n + p.k8 * y);
+    const double dy = (h_slope * ry - p.k4 * rn) / det;
+    const double dn = (g_slope * rn - p.k8 * ry) / det;
+    y += dy;
+    n += dn;
+    // Demands are in percent: 1e-10 % is far below anything the jets resolve.
+    if (std::abs(dy) < 1e-10 && std::abs(dn) < 1e-10) return true;
+  }
+  return false;
+}
+
+// The allocation (section 2.1.1) in closed form where it has one. Eq. 2.2/2.3 give
+// X = k0 x + k1 |x| x (x = k9 x_d for x_d >= 0, else x_d): X depends on x_d alone, so the x_d
+// matching X_ref, clamped to its bounds, minimises the X residual whatever the other demands
+// are. In surge-yaw mode (y_d = 0) N = k5 n_d + k6 |n_d| n_d + k7 x then gives n_d in closed
+// form; in full mode the sway and yaw demands solve the 2 x 2 system of sway_yaw_root. When
+// those demands lie within their bounds, the zero Y and N residuals make the result the
+// minimiser of eq. 2.5, the point the Gauss-Newton iteration below converges to. Otherwise
+// (a demand saturates and the residuals trade off through the couplings), or with gains for
+// which f is not monotone, it returns false and the iteration decides.
+bool closed_form(const model::HydroParams& p, const Vector3& force_ref, const Vector3& lower,
+                 const Vector3& upper, AllocationMode mode, Vector3& demand) {
+  if (!(p.k1 >= 0.0 && p.k9 > 0.0)) return false;
+  double x_scaled = 0.0;
+  if (!invert_odd_quadratic(p.k0, p.k1, force_ref.x(), x_scaled)) return false;
   const double x_d = std::clamp(x_scaled >= 0.0 ? x_scaled / p.k9 : x_scaled, lower.x(), upper.x());
   const double x = x_d >= 0.0 ? p.k9 * x_d : x_d;
   const double k7 = x_d >= 0.0 ? p.k7_pos : p.k7_neg;
-  const double n_d = invert_odd_quadratic(p.k5, p.k6, force_ref.z() - k7 * x);
-  if (n_d < lower.z() || n_d > upper.z()) return false;
-  demand = Vector3(x_d, 0.0, n_d);
+  double y_d = 0.0, n_d = 0.0;
+  if (mode == AllocationMode::kSurgeYaw) {
+    if (!invert_odd_quadratic(p.k5, p.k6, force_ref.z() - k7 * x, n_d)) return false;
+  } else if (!sway_yaw_root(p, force_ref.y(), force_ref.z() - k7 * x, y_d, n_d)) {
+    return false;
+  }
+  if (y_d < lower.y() || y_d > upper.y() || n_d < lower.z() || n_d > upper.z()) return false;
+  demand = Vector3(x_d, y_d, n_d);
   return true;
 }
 
@@ -152,8 +192,7 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
 
   AllocationResult result;
   Vector3 demand = Vector3::Zero();
-  if (mode == AllocationMode::kSurgeYaw &&
-      surge_yaw_closed_form(model.params(), force_ref, lower, upper, demand)) {
+  if (closed_form(model.params(), force_ref, lower, upper, mode, demand)) {
     result.demand_pct = demand;
     result.force = model.thrust(demand);
     mark_saturated(demand, lower, upper, usable, result);

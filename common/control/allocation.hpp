@@ -20,9 +20,10 @@ struct AllocationResult {
 };
 
 /// Bounded Gauss-Newton with an active set: a demand that hits its bound while the step still
-/// pushes outward is held there and the remaining demands are solved for the rest. In
-/// kSurgeYaw mode the minimiser is computed in closed form whenever the yaw demand it needs is
-/// within its bounds (the same point the iteration converges to, see allocation.cpp).
+/// pushes outward is held there and the remaining demands are solved for the rest. The
+/// minimiser is computed in closed form (surge-yaw) or by a 2 x 2 Newton solve (full) whenever
+/// the sway and yaw demands it needs are within their bounds (the same point the iteration
+/// converges to, see allocation.cpp).
 AllocationResult allocate(const model::HydroModel& model, const Vector3& force_ref,
                           const DemandLimits& limits, AllocationMode mode);
 

@@ -109,7 +109,7 @@ double HeadingSmc::moment(const model::HydroModel& model, double psi_ref_rad,
                                gains_.integral_limit_rad_s);
   sigma_ = gains_.K_p * e + gains_.K_i * integral_rad_s_ + gains_.K_d * e_dot;
   // eq. 4.5: f = -M^-1 (C nu + D nu), b = M^-1 B with B = I (u is the yaw moment itself).
-  const Vector3 hydro = model.coriolis_matrix(s.nu) * s.nu + model.damping_matrix(s.nu) * s.nu;
+  const Vector3 hydro = model.hydrodynamic_force(s.nu);
   const double f_psi = -(model.mass_inverse() * hydro).z();
   const double b_psi = model.mass_inverse()(2, 2);
   // eq. 4.8 with tanh(sigma / phi) for sgn(sigma) against chattering (section 4.3.2).

@@ -49,7 +49,7 @@ VesselState StatePredictor::predict(const VesselState& measured,
     state.eta.y_m += dt * (heading.sin * nu.x() + heading.cos * nu.y());
     state.eta.psi_rad = core::ssa(psi + dt * nu.z());
     heading = core::sincos_add(heading, dt * nu.z());
-    const Vector3 hydro = model.coriolis_matrix(nu) * nu + model.damping_matrix(nu) * nu;
+    const Vector3 hydro = model.hydrodynamic_force(nu);
     state.nu = nu + dt * model.mass_inverse() *
                         (params_.alpha_thrust * model.thrust(demand) - params_.alpha_hydro * hydro);
   }

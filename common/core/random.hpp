@@ -16,8 +16,9 @@ inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
-/// A deterministic random stream. Normal draws use Box-Muller on our own uniform draws so the
-/// sequence is the same with any standard library (std::normal_distribution is not specified).
+/// A deterministic random stream. Normal draws use the polar method on our own uniform draws so
+/// the sequence is the same with any standard library (std::normal_distribution is not
+/// specified).
 class RandomStream {
  public:
   RandomStream() : RandomStream(0, 0) {}
@@ -27,22 +28,23 @@ class RandomStream {
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-  /// Standard normal N(0, 1).
+  /// Standard normal N(0, 1): Marsaglia's polar method, a pair per accepted point of the unit
+  /// disc (acceptance pi/4), one log and one square root per pair and no trigonometry.
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
       return spare_;
     }
-    double u1 = 0.0;
+    double u = 0.0, v = 0.0, radius2 = 0.0;
     do {
-      u1 = uniform();
-    } while (u1 <= 0.0);
-    const double u2 = uniform();
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    constexpr double kTwoPi = 6.283185307179586476925;
-    spare_ = radius * std::sin(kTwoPi * u2);
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      radius2 = u * u + v * v;
+    } while (radius2 >= 1.0 || radius2 == 0.0);
+    const double scale = std::sqrt(-2.0 * std::log(radius2) / radius2);
+    spare_ = v * scale;
     has_spare_ = true;
-    return radius * std::cos(kTwoPi * u2);
+    return u * scale;
   }
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
 

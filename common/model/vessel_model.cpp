@@ -160,21 +160,24 @@ Matrix3 HydroModel::damping_matrix(const Vector3& nu) const {
   return d;
 }
 
-Vector3 HydroModel::acceleration(const Vector3& nu_relative, const Vector3& force) const {
-  // Eq. 2.1 with C(nu) nu and D(nu) nu written out: each row of C and D has at most two
-  // non-zero entries, so this is the matrix products' arithmetic without building them (the
-  // simulator calls it four times per RK4 step).
+Vector3 HydroModel::hydrodynamic_force(const Vector3& nu) const {
+  // Each row of C and D has at most two non-zero entries: the matrix products' arithmetic
+  // without building them (the simulator needs it four times per RK4 step, the predictor
+  // once per step of its horizon).
   const HydroParams& p = params_;
   const double m = p.m;
   const double m23 = m * p.x_g;
-  const double u = nu_relative.x();
-  const double v = nu_relative.y();
-  const double r = nu_relative.z();
+  const double u = nu.x();
+  const double v = nu.y();
+  const double r = nu.z();
   const Vector3 coriolis((-m * v - m23 * r) * r, (m * u) * r, (m * v + m23 * r) * u + (-m * u) * v);
   const Vector3 damping(-(p.X_u + p.X_uu * std::abs(u)) * u, -(p.Y_v + p.Y_vv * std::abs(v)) * v,
                         -(p.N_r + p.N_rr * std::abs(r)) * r);
-  const Vector3 net = force - coriolis - damping;
-  return mass_inverse_ * net;
+  return coriolis + damping;
+}
+
+Vector3 HydroModel::acceleration(const Vector3& nu_relative, const Vector3& force) const {
+  return mass_inverse_ * (force - hydrodynamic_force(nu_relative));  // eq. 2.1
 }
 
 Matrix3 rotation(double psi_rad) {

@@ -69,6 +69,9 @@ class HydroModel {
   const Matrix3& mass_inverse() const { return mass_inverse_; }
   Matrix3 coriolis_matrix(const Vector3& nu) const;
   Matrix3 damping_matrix(const Vector3& nu) const;
+  /// C(nu) nu + D(nu) nu of eq. 2.1, the products written out (the same values as the
+  /// matrices' products, without building them).
+  Vector3 hydrodynamic_force(const Vector3& nu) const;
 
   /// nu_dot = M^-1 (tau - C(nu_r) nu_r - D(nu_r) nu_r). With a current, nu_r is the velocity
   /// relative to the water (Fossen's irrotational-current model); without one, nu_r = nu.

@@ -94,7 +94,9 @@ void MeasurementNoise::reset() {
 Vector3 MeasurementNoise::sample(double step_s) {
   Vector3 noise;
   for (int i = 0; i < 3; ++i) {
-    bias_[i] += step_s * params_.bias_std[static_cast<std::size_t>(i)] * random_.normal();
+    const double bias_std = params_.bias_std[static_cast<std::size_t>(i)];
+    // Table 3.1's bias is zero: no draw for a walk that does not move.
+    if (bias_std > 0.0) bias_[i] += step_s * bias_std * random_.normal();
     noise[i] = bias_[i] + params_.white_std[static_cast<std::size_t>(i)] * random_.normal();
   }
   return noise;
@@ -225,6 +227,11 @@ void WorldForce::step() {
 double WorldForce::magnitude_N() const { return std::max(0.0, params_.force_N + gust_N_); }
 double WorldForce::direction_rad() const {
   return core::deg2rad(params_.direction_deg) + gust_direction_rad_;
+}
+
+Vector3 WorldForce::ned_force() const {
+  const double f = magnitude_N();
+  return Vector3(f * direction_.cos, f * direction_.sin, 0.0);
 }
 
 Vector3 WorldForce::body_force(double psi_rad) const { return body_force(core::sincos(psi_rad)); }

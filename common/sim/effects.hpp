@@ -134,8 +134,9 @@ struct WaveParams {
   std::vector<double> damping{0.1, 0.1, 0.1};            // lambda [-]
   std::vector<double> natural_frequency{1.4, 1.4, 1.4};  // omega_n [rad/s]
   // Intensity (two-sided PSD) of w_1. The thesis' Gaussian white noise is read as unit-variance
-  // samples at its 0.1 s system step, i.e. intensity 0.1 s; it is kept as an intensity so that
-  // the force statistics do not change with the internal step. Force std then is
+  // samples at its 0.1 s system step, i.e. intensity 0.1 s (the simulator draws exactly those
+  // at the default 0.1 s io period); it is kept as an intensity so that the force statistics
+  // do not change with the period. Force std then is
   // K_w sqrt(q / (4 lambda omega_n)) = 422 N (N m in yaw).
   double white_noise_intensity = 0.1;  // s (unit^2 s)
   // The thesis gives no intensity for the drift term's white noise w_2 (eq. 3.6). Chosen so
@@ -150,15 +151,16 @@ void declare(config::Schema& schema, WaveParams& params);
 
 /// Eq. 3.5-3.7 in each DOF, uncorrelated: y = h(s) w_1 with h(s) = K_w s / (s^2 + 2 lambda
 /// omega_n s + omega_n^2), plus the drift d = w_2 / s, both discretised by the bilinear
-/// transform at the internal step. w_1 is continuous white noise of intensity q (discrete
-/// samples of variance q / T_s), so the force statistics do not depend on the step size. The
+/// transform at the step given (the simulator's io period: the force is held over it). w_1 is
+/// continuous white noise of intensity q (discrete samples of variance q / T_s), so the force
+/// statistics do not depend on the step size. The
 /// sum is a force in NED (x, y) and yaw; eq. 3.7 rotates it into BODY with R_n^b = R(psi)^T.
 class WaveForce {
  public:
   WaveForce() = default;
   WaveForce(const WaveParams& params, double step_s, std::uint64_t seed);
   void reset();
-  /// Advances one internal step; returns the NED-frame force [X_n N, Y_n N, N N m].
+  /// Advances one step; returns the NED-frame force [X_n N, Y_n N, N N m].
   Vector3 step();
   /// Eq. 3.7: the current force rotated into BODY at heading psi.
   Vector3 body_force(double psi_rad) const;
@@ -172,7 +174,7 @@ class WaveForce {
     double x1 = 0.0, x2 = 0.0, y1 = 0.0, y2 = 0.0;
   };
   WaveParams params_;
-  double step_s_ = 0.01;
+  double step_s_ = 0.1;
   std::uint64_t seed_ = 0;
   core::RandomStream random_;
   Biquad filter_[3];
@@ -197,8 +199,8 @@ struct WorldForceParams {
 void declare(config::Schema& schema, WorldForceParams& params);
 
 /// Eq. 3.8: tau = [F cos(alpha - psi), F sin(alpha - psi), 0] in BODY. With gusts, F and alpha
-/// carry first-order Gauss-Markov variations updated each internal step (exact discretisation,
-/// so the statistics do not depend on the step).
+/// carry first-order Gauss-Markov variations updated each step (the simulator's io period;
+/// exact discretisation, so the statistics do not depend on the step).
 class WorldForce {
  public:
   WorldForce() = default;
@@ -210,12 +212,14 @@ class WorldForce {
   Vector3 body_force(const core::SinCos& heading) const;
   double magnitude_N() const;
   double direction_rad() const;
+  /// The force in NED, F [cos alpha, sin alpha, 0]: body_force() is it rotated into BODY.
+  Vector3 ned_force() const;
 
  private:
   void update_direction();
 
   WorldForceParams params_;
-  double step_s_ = 0.01;
+  double step_s_ = 0.1;
   std::uint64_t seed_ = 0;
   core::RandomStream random_;
   double gust_N_ = 0.0;

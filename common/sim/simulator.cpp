@@ -27,8 +27,10 @@ void declare(config::Schema& s, SimParams& p) {
   s.group("integration", "time steps and integrator", [&](config::Schema& g) {
     g.number("io_period_s", p.io_period_s, 0.1, {0.001, 10.0}, "s",
              "input/output period: one step() (10 Hz, thesis 2.4)");
-    g.number("internal_step_s", p.internal_step_s, 0.01, {1e-5, 10.0}, "s",
-             "physics step; io_period_s must be a whole multiple of it");
+    g.number("internal_step_s", p.internal_step_s, 0.1, {1e-5, 10.0}, "s",
+             "physics step; io_period_s must be a whole multiple of it. The demands and the "
+             "disturbances are held over each io period, so one RK4 step per period matches "
+             "finer steps to ~1e-9 m/s; a finer step resolves actuator_lag");
     g.text("integrator", p.integrator, "rk4", {"rk4", "euler"},
            "fixed-step integrator: rk4 (default) or euler (as the independent reference)");
   });
@@ -83,11 +85,17 @@ struct Derivative {
   Vector3 eta_dot;
   Vector3 nu_dot;
 };
+// The disturbances are fixed in NED over the io period (eq. 3.7, 3.8: R_n^b turns them into
+// BODY), so each RK4 stage rotates them by its own heading; the thrust is fixed in BODY.
 Derivative derivative(const model::HydroModel& model, const core::SinCos& heading,
-                      const Vector3& nu_r, const Vector3& force, const Vector3& current_ned) {
+                      const Vector3& nu_r, const Vector3& body_force,
+                      const Vector3& disturbance_ned, const Vector3& current_ned) {
   const Vector3 eta_dot(heading.cos * nu_r.x() - heading.sin * nu_r.y(),
                         heading.sin * nu_r.x() + heading.cos * nu_r.y(), nu_r.z());
-  return {eta_dot + current_ned, model.acceleration(nu_r, force)};
+  const Vector3 disturbance_body(
+      heading.cos * disturbance_ned.x() + heading.sin * disturbance_ned.y(),
+      -heading.sin * disturbance_ned.x() + heading.cos * disturbance_ned.y(), disturbance_ned.z());
+  return {eta_dot + current_ned, model.acceleration(nu_r, body_force + disturbance_body)};
 }
 
 }  // namespace
@@ -124,8 +132,8 @@ Simulator::Simulator(const model::VesselParams& vessel, const SimParams& params,
       delay_(params.actuator_delay, params.io_period_s),
       transient_(params.actuator_transient, params.io_period_s),
       noise_(params.measurement_noise, seed),
-      waves_(params.waves, params.io_period_s / substeps_, seed),
-      world_force_(params.world_force, params.io_period_s / substeps_, seed),
+      waves_(params.waves, params.io_period_s, seed),
+      world_force_(params.world_force, params.io_period_s, seed),
       current_ned_(current_velocity_ned(params.current)),
       model_(vessel_.raised()) {
   reset(Vector3::Zero(), Vector3::Zero(), core::Pose2D{});
@@ -150,6 +158,7 @@ void Simulator::reset(const Vector3& usv_eta, const Vector3& usv_nu, const core:
   world_force_.reset();
   fix_random_ = make_stream(seed_, RandomStreamId::kAuvFix);
   disturbance_body_ = Vector3::Zero();
+  disturbance_ned_ = Vector3::Zero();
   auv_nose_ = auv_nose;
   auv_velocity_ned_ = Vector3::Zero();
   if (params_.auv.drift_with_current) auv_velocity_ned_ = current_ned;
@@ -220,32 +229,37 @@ void Simulator::step(const Vector3& demand_pct, StingerCommand command) {
   // 2. Stinger state machine and the model it selects.
   advance_stinger(command);
 
-  // 3. Physics at the internal step.
+  // 3. Disturbances, drawn once per io period and held over it as the demands are: the wave
+  // filter of eq. 3.5-3.6 is discretised at the io period with unit-variance w_1 samples, as
+  // in FFI's simulator (table 3.2's intensity), and gusts are a Gauss-Markov process whose
+  // correlation time (20 s) dwarfs the period.
+  disturbance_ned_ = Vector3::Zero();
+  if (params_.waves.enabled) disturbance_ned_ += waves_.step();
+  if (params_.world_force.enabled) {
+    world_force_.step();
+    disturbance_ned_ += world_force_.ned_force();
+  }
+
+  // 4. Physics at the internal step.
   const Vector3 tip_before = stinger_tip_ned();
   const core::Pose2D nose_before = auv_nose_;
   for (int i = 0; i < substeps_; ++i) physics_step(internal_dt_s_);
   now_ns_ += core::from_seconds(params_.io_period_s);
 
-  // 4. AUV, contact, measurements.
+  // 5. AUV, contact, measurements.
   move_auv(params_.io_period_s);
   check_contact(tip_before, nose_before);
   take_measurements();
 }
 
 void Simulator::physics_step(double dt) {
-  // The heading's sine and cosine, once per step: for the disturbances' rotation into BODY
-  // and for the first RK4 stage; the later stages turn them by their own heading change.
+  // The heading's sine and cosine, once per step, for the first RK4 stage; the later stages
+  // turn them by their own heading change.
   const core::SinCos heading = core::sincos(eta_.z());
-  Vector3 disturbance = Vector3::Zero();
-  if (params_.waves.enabled) {
-    waves_.step();
-    disturbance += waves_.body_force(heading);
-  }
-  if (params_.world_force.enabled) {
-    world_force_.step();
-    disturbance += world_force_.body_force(heading);
-  }
-  disturbance_body_ = disturbance;
+  const Vector3& disturbance = disturbance_ned_;
+  disturbance_body_ =
+      Vector3(heading.cos * disturbance.x() + heading.sin * disturbance.y(),
+              -heading.sin * disturbance.x() + heading.cos * disturbance.y(), disturbance.z());
   if (params_.actuator_lag.enabled) {
     jet_demand_ += (1.0 - std::exp(-dt / params_.actuator_lag.time_constant_s)) *
                    (active_demand_ - jet_demand_);
@@ -254,25 +268,24 @@ void Simulator::physics_step(double dt) {
   }
   const Vector3 force =
       model_.thrust(jet_demand_) +
-      stinger_asymmetry_force(params_.stinger_asymmetry, jet_demand_, stinger_fraction_) +
-      disturbance;
+      stinger_asymmetry_force(params_.stinger_asymmetry, jet_demand_, stinger_fraction_);
   const Vector3& current = current_ned_;
 
   if (integrator_ == Integrator::kEuler) {
-    const Derivative k1 = derivative(model_, heading, nu_r_, force, current);
+    const Derivative k1 = derivative(model_, heading, nu_r_, force, disturbance, current);
     eta_ += dt * k1.eta_dot;
     nu_r_ += dt * k1.nu_dot;
   } else {
     // Classical RK4 with the forces held over the step. Stage k evaluates R(psi) at
     // psi + h psi_dot of the previous stage: core::sincos_add turns the step's sine and
     // cosine by that small angle (to rounding, without a new sin/cos).
-    const Derivative k1 = derivative(model_, heading, nu_r_, force, current);
+    const Derivative k1 = derivative(model_, heading, nu_r_, force, disturbance, current);
     const Derivative k2 = derivative(model_, core::sincos_add(heading, 0.5 * dt * k1.eta_dot.z()),
-                                     nu_r_ + 0.5 * dt * k1.nu_dot, force, current);
+                                     nu_r_ + 0.5 * dt * k1.nu_dot, force, disturbance, current);
     const Derivative k3 = derivative(model_, core::sincos_add(heading, 0.5 * dt * k2.eta_dot.z()),
-                                     nu_r_ + 0.5 * dt * k2.nu_dot, force, current);
+                                     nu_r_ + 0.5 * dt * k2.nu_dot, force, disturbance, current);
     const Derivative k4 = derivative(model_, core::sincos_add(heading, dt * k3.eta_dot.z()),
-                                     nu_r_ + dt * k3.nu_dot, force, current);
+                                     nu_r_ + dt * k3.nu_dot, force, disturbance, current);
     eta_ += (dt / 6.0) * (k1.eta_dot + 2.0 * k2.eta_dot + 2.0 * k3.eta_dot + k4.eta_dot);
     nu_r_ += (dt / 6.0) * (k1.nu_dot + 2.0 * k2.nu_dot + 2.0 * k3.nu_dot + k4.nu_dot);
   }

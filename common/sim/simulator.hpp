@@ -12,11 +12,13 @@
 //   1. the sent demand passes the delay queue (3.1.2) and the transient (algorithm 1); the
 //      result, the active demand, is held for the period (zero-order hold);
 //   2. the Stinger state machine advances (raised, lowering, submerged, raising);
-//   3. io_period / internal_step physics steps: disturbances advance, then RK4 (or Euler) on
+//   3. the disturbances (waves, wind and current) advance once and are held in NED;
+//   4. io_period / internal_step physics steps (one by default) of RK4 (or Euler) on
 //        M nu_r_dot + C(nu_r) nu_r + D(nu_r) nu_r = f(tau_active) + tau_asym + tau_wave + tau_world
 //        eta_dot = R(psi) nu_r + [V_current; 0]
-//      with nu_r the velocity relative to the water (nu_r = nu without current);
-//   4. the AUV moves, contact is checked, the navigation sample and AUV fix are taken.
+//      with nu_r the velocity relative to the water (nu_r = nu without current), the
+//      disturbances turned into BODY at each stage's heading;
+//   5. the AUV moves, contact is checked, the navigation sample and AUV fix are taken.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -58,7 +60,7 @@ enum class Integrator { kRk4, kEuler };
 /// with the same groups (integration, actuator_delay, ..., contact), each key optional.
 struct SimParams {
   double io_period_s = 0.1;
-  double internal_step_s = 0.01;
+  double internal_step_s = 0.1;
   std::string integrator = "rk4";  // "rk4" or "euler" (the independent reference used Euler)
   ActuatorDelayParams actuator_delay;
   ActuatorTransientParams actuator_transient;
@@ -118,7 +120,7 @@ class Simulator {
   /// Once latched the AUV rides on the Stinger tip.
   bool auv_latched() const { return latched_; }
 
-  /// Truth of the disturbances in effect over the last internal step, BODY [N, N, N m].
+  /// Truth of the disturbances at the start of the last internal step, BODY [N, N, N m].
   model::Vector3 disturbance_force() const { return disturbance_body_; }
   const SimParams& params() const { return params_; }
   int internal_steps_per_io() const { return substeps_; }
@@ -157,6 +159,7 @@ class Simulator {
   model::Vector3 active_demand_ = model::Vector3::Zero();
   model::Vector3 jet_demand_ = model::Vector3::Zero();  // after actuator_lag (= active without)
   model::Vector3 disturbance_body_ = model::Vector3::Zero();
+  model::Vector3 disturbance_ned_ = model::Vector3::Zero();  // held over the io period
   core::Pose2D auv_nose_;
   model::Vector3 auv_velocity_ned_ = model::Vector3::Zero();  // [north, east, yaw rate]
   bool latched_ = false;

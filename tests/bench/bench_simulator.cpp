@@ -1,5 +1,6 @@
-// Simulator throughput: io steps (0.1 s each) and internal physics steps (0.01 s each) per
-// second of wall time, for the bare model and with every effect on.
+// Simulator throughput: io steps (0.1 s each) and internal physics steps (integration.
+// internal_step_s: one per io step by default) per second of wall time, for the bare model and
+// with every effect on.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -82,6 +82,22 @@ TEST(VesselModel, CoriolisDoesNoWork) {
   EXPECT_NEAR(nu.dot(model.coriolis_matrix(nu) * nu), 0.0, 1e-9);
 }
 
+TEST(VesselModel, HydrodynamicForceIsTheMatrixProductsWrittenOut) {
+  // C(nu) nu + D(nu) nu of eq. 2.1 without the matrices, for both tables and every sign.
+  for (const auto& params :
+       {usv::model::raised_stinger_table_2_3(), usv::model::submerged_stinger_table_2_2()}) {
+    const HydroModel model(params);
+    for (const Vector3& nu :
+         {Vector3(1.2, -0.3, 0.05), Vector3(-0.4, 0.6, -0.2), Vector3(0.0, 0.0, 0.0)}) {
+      const Vector3 want = model.coriolis_matrix(nu) * nu + model.damping_matrix(nu) * nu;
+      EXPECT_LT((model.hydrodynamic_force(nu) - want).norm(), 1e-9 * (1.0 + want.norm()));
+      const Vector3 force(300.0, -40.0, 25.0);
+      EXPECT_LT((model.acceleration(nu, force) - model.mass_inverse() * (force - want)).norm(),
+                1e-12);
+    }
+  }
+}
+
 TEST(VesselModel, KinematicsRotateBodyVelocityIntoNed) {
   const Vector3 eta(0.0, 0.0, M_PI / 2.0);
   const Vector3 rate = usv::model::eta_dot(eta, Vector3(1.0, 0.0, 0.1));

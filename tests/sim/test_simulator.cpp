@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/angles.hpp"
 #include "sim/simulator.hpp"
@@ -60,7 +61,9 @@ TEST(Simulator, AllEffectsOffIsTheBareModelIntegratedByHandToRounding) {
   const usv::model::HydroModel raised(vp.raised);
   Vector3 eta(10.0, -5.0, 0.3);
   Vector3 nu(0.5, 0.0, 0.01);
-  Simulator sim(vp, SimParams{}, 7);
+  SimParams params;
+  params.internal_step_s = 0.01;
+  Simulator sim(vp, params, 7);
   sim.reset(eta, nu, usv::core::Pose2D{100.0, 100.0, 0.0});
   for (int tick = 0; tick < 600; ++tick) {
     const Vector3 demand = demand_at(tick);
@@ -88,6 +91,45 @@ TEST(Simulator, AllEffectsOffIsTheBareModelIntegratedByHandToRounding) {
   }
   EXPECT_LT(worst_eta, 1e-12);
   EXPECT_EQ(worst_nu, 0.0);
+}
+
+TEST(Simulator, OneStepPerIoPeriodMatchesFineSubstepsBecauseTheForcesAreHeld) {
+  // The default physics step is the io period: the demands, the waves and the wind-and-current
+  // force (with gusts) are held over each period, so the RK4 step solves a smooth ODE with
+  // constant forcing and finer substeps change nothing that matters. 300 s of every axis, both
+  // Stinger positions and the blend between them, against 0.001 s substeps.
+  SimParams params;
+  params.actuator_delay.enabled = true;
+  params.actuator_transient.enabled = true;
+  params.waves.enabled = true;
+  params.world_force.enabled = true;
+  params.world_force.gusts = true;
+  params.stinger_asymmetry.enabled = true;
+  ASSERT_DOUBLE_EQ(params.internal_step_s, params.io_period_s);
+  SimParams fine = params;
+  fine.internal_step_s = 0.001;
+  const auto vp = vessel();
+  Simulator coarse_sim(vp, params, 3), fine_sim(vp, fine, 3);
+  ASSERT_EQ(coarse_sim.internal_steps_per_io(), 1);
+  ASSERT_EQ(fine_sim.internal_steps_per_io(), 100);
+  double worst_position = 0.0, worst_heading = 0.0, worst_velocity = 0.0, travelled = 0.0;
+  for (int tick = 0; tick < 3000; ++tick) {
+    const Vector3 before = coarse_sim.usv_eta();
+    coarse_sim.step(demand_at(tick), command_at(tick));
+    fine_sim.step(demand_at(tick), command_at(tick));
+    const Vector3 a = coarse_sim.usv_eta(), b = fine_sim.usv_eta();
+    travelled += std::hypot(a.x() - before.x(), a.y() - before.y());
+    worst_position = std::max(worst_position, std::hypot(a.x() - b.x(), a.y() - b.y()));
+    worst_heading = std::max(worst_heading, std::abs(usv::core::ssa(a.z() - b.z())));
+    worst_velocity =
+        std::max(worst_velocity, (coarse_sim.usv_nu() - fine_sim.usv_nu()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(travelled, 100.0);  // the run manoeuvres: the comparison is not of a resting hull
+  std::printf("worst over 300 s: position %.2e m, heading %.2e rad, velocity %.2e\n",
+              worst_position, worst_heading, worst_velocity);
+  EXPECT_LT(worst_position, 1e-4) << "m";
+  EXPECT_LT(worst_heading, 1e-6) << "rad";
+  EXPECT_LT(worst_velocity, 1e-6) << "m/s, rad/s";
 }
 
 TEST(Simulator, DisabledEffectsWithAnyParametersAndSeedGiveTheBareModel) {

@@ -315,32 +315,46 @@ TEST(BaseFit, RecoversChangedCoefficientsOfBothModels) {
 
 namespace {
 // A 60 s log with one surge step at 5 s, raised, no yaw: the shape of a single transient.
-Log single_step_log(const EffectSet& truth) {
+Log single_step_log(const EffectSet& truth, std::uint64_t seed = 3) {
   const auto vessel = usv::model::load_vessel(kVesselFile);
   Log schedule;
   for (int k = 0; k < 600; ++k) {
     const double t = 0.1 * k;
     schedule.push(t, Vector3::Zero(), Vector3::Zero(), Vector3(t < 5.0 ? 0.0 : 60.0, 0.0, 0.0), 0);
   }
-  return simulate_log(vessel, schedule, truth, GeneratorOptions{}, 3);
+  return simulate_log(vessel, schedule, truth, GeneratorOptions{}, seed);
 }
 }  // namespace
 
-TEST(Identify, OneStepCannotTellADelayFromALag) {
-  // One transient fixes the response's lag but not its shape: delay and first-order lag fit
-  // it equally well, so the answer is not_separable naming both, not a guess.
+TEST(Identify, OneStepDoesNotMistakeADelayForALag) {
+  // One transient fixes the response's lag but barely its shape: on some noise draws delay and
+  // first-order lag fit it equally well, and the answer must then be not_separable naming
+  // both, not a guess; on others the delay fits better and is named alone. Never the lag
+  // alone. Eight noise draws: both answers occur (6 of 16 seeds name the delay alone).
   EffectSet truth;
   truth.delay_s = 0.3;
   const auto vessel = usv::model::load_vessel(kVesselFile);
-  const ReplayEngine engine(vessel, single_step_log(truth));
-  Identifier identifier(engine, IdentifyOptions{});
-  const Identification id = identifier.run();
-  EXPECT_EQ(id.verdict, "not_separable");
-  std::vector<std::string> names;
-  for (const auto& e : id.effects) names.push_back(candidate(e.kind).name);
-  EXPECT_NE(std::find(names.begin(), names.end(), "actuator_delay"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "actuator_lag"), names.end());
-  EXPECT_FALSE(id.alternatives.empty());
+  int not_separable = 0, delay_alone = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const ReplayEngine engine(vessel, single_step_log(truth, seed));
+    Identifier identifier(engine, IdentifyOptions{});
+    const Identification id = identifier.run();
+    std::vector<std::string> names;
+    for (const auto& e : id.effects) names.push_back(candidate(e.kind).name);
+    const bool has_delay = std::find(names.begin(), names.end(), "actuator_delay") != names.end();
+    const bool has_lag = std::find(names.begin(), names.end(), "actuator_lag") != names.end();
+    if (id.verdict == "not_separable") {
+      EXPECT_TRUE(has_delay && has_lag) << "seed " << seed;
+      EXPECT_FALSE(id.alternatives.empty()) << "seed " << seed;
+      ++not_separable;
+    } else {
+      EXPECT_EQ(id.verdict, "effects_found") << "seed " << seed;
+      EXPECT_EQ(names, std::vector<std::string>{"actuator_delay"}) << "seed " << seed;
+      ++delay_alone;
+    }
+  }
+  EXPECT_GT(not_separable, 0);
+  EXPECT_GT(delay_alone, 0);
 }
 
 TEST(Identify, ShortLogStillNamesAStrongForce) {
