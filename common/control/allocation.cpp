@@ -20,31 +20,47 @@ double residual_norm(const model::HydroModel& model, const Vector3& demand, cons
   return sum;
 }
 
-// The least-squares step of eq. 2.5: min |J_s step - r| over the free demands s, matching the
-// rows in use. It is solved by the normal equations (J_s^T J_s) step = J_s^T r, with the
-// switched-off rows and columns of J zeroed and a unit diagonal standing in for each held
-// demand (whose step is then zero): one fixed-size 3 x 3 Cholesky factorisation on the stack.
+// The step of eq. 2.5 over the free demands s, matching the rows in use: Newton's step on
+// |r|^2 / 2, (J_s^T J_s - sum_i r_i grad^2 f_i) step = J_s^T r, with the switched-off rows and
+// columns of J zeroed and a unit diagonal standing in for each held demand (whose step is then
+// zero): one fixed-size 3 x 3 Cholesky factorisation on the stack. Each f_i of eq. 2.2/2.3 is
+// quadratic in its own demand only, so sum_i r_i grad^2 f_i is the diagonal `curvature`. With
+// it the iteration converges quadratically where the residual stays non-zero (a demand
+// saturated, the rows trading off through the couplings), where the Gauss-Newton step alone
+// (curvature zero) gains about a digit per iteration. Where the Newton matrix is not positive
+// definite (a large residual against table 2.2's negative k6) the Gauss-Newton step is taken.
 // The Jacobian of f is well conditioned (its diagonal k0, k2, k5 terms dominate), so squaring
-// its condition number costs nothing that the Gauss-Newton iteration does not correct anyway.
-// Should a free column be (nearly) dependent on the others (not with tables 2.2/2.3, but a
-// vessel file may set a gain to zero), the minimum-norm solution of the complete orthogonal
-// decomposition is used instead.
+// its condition number costs nothing that the iteration does not correct anyway. Should a free
+// column be (nearly) dependent on the others (not with tables 2.2/2.3, but a vessel file may
+// set a gain to zero), the minimum-norm solution of the complete orthogonal decomposition is
+// used instead.
 Vector3 least_squares_step(const model::Matrix3& jacobian, const Vector3& residual,
-                           const std::array<bool, 3>& rows, const std::array<bool, 3>& free) {
+                           const Vector3& curvature, const std::array<bool, 3>& rows,
+                           const std::array<bool, 3>& free) {
   const Vector3 row_mask(rows[0] ? 1.0 : 0.0, rows[1] ? 1.0 : 0.0, rows[2] ? 1.0 : 0.0);
   const Vector3 free_mask(free[0] ? 1.0 : 0.0, free[1] ? 1.0 : 0.0, free[2] ? 1.0 : 0.0);
   const model::Matrix3 masked = row_mask.asDiagonal() * jacobian * free_mask.asDiagonal();
   const Vector3 masked_residual = row_mask.cwiseProduct(residual);
+  const Vector3 gradient = masked.transpose() * masked_residual;
   model::Matrix3 normal = masked.transpose() * masked;
   normal.diagonal() += Vector3::Ones() - free_mask;
-  const Eigen::LLT<model::Matrix3> cholesky(normal);
   // A pivot that keeps less than 1e-10 of its column's squared norm: a dependent column.
-  const Vector3 pivots = cholesky.matrixLLT().diagonal().cwiseAbs2();
-  if (cholesky.info() != Eigen::Success ||
-      (pivots.array() <= 1e-10 * normal.diagonal().array()).any()) {
+  auto factorises = [](const Eigen::LLT<model::Matrix3>& cholesky, const model::Matrix3& matrix) {
+    const Vector3 pivots = cholesky.matrixLLT().diagonal().cwiseAbs2();
+    return cholesky.info() == Eigen::Success &&
+           !(pivots.array() <= 1e-10 * matrix.diagonal().array().abs()).any();
+  };
+  if (!curvature.isZero()) {
+    model::Matrix3 newton = normal;
+    newton.diagonal() -= free_mask.cwiseProduct(curvature);
+    const Eigen::LLT<model::Matrix3> cholesky(newton);
+    if (factorises(cholesky, newton)) return cholesky.solve(gradient);
+  }
+  const Eigen::LLT<model::Matrix3> cholesky(normal);
+  if (!factorises(cholesky, normal)) {
     return Eigen::CompleteOrthogonalDecomposition<model::Matrix3>(masked).solve(masked_residual);
   }
-  return cholesky.solve(masked.transpose() * masked_residual);
+  return cholesky.solve(gradient);
 }
 
 // The step of the linearised, bound-constrained problem: min |J step - r| over the rows in use
@@ -55,8 +71,9 @@ Vector3 least_squares_step(const model::Matrix3& jacobian, const Vector3& residu
 // step pushes it out (one pass at a time) can hold one that the others' saturation would have
 // pulled back in, and the iteration then stops at a corner that is not the minimum of eq. 2.5.
 // Sets `free` to the demands that move.
-Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual, const Vector3& demand,
-                     const Vector3& lower, const Vector3& upper, const std::array<bool, 3>& rows,
+Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual,
+                     const Vector3& curvature, const Vector3& demand, const Vector3& lower,
+                     const Vector3& upper, const std::array<bool, 3>& rows,
                      const std::array<bool, 3>& usable, std::array<bool, 3>& free) {
   std::array<bool, 3> at_upper{}, at_lower{};
   for (int col = 0; col < 3; ++col) {
@@ -76,7 +93,7 @@ Vector3 bounded_step(const model::Matrix3& jacobian, const Vector3& residual, co
       trial[col] = false;
     }
     if (!valid) continue;
-    const Vector3 step = least_squares_step(jacobian, residual, rows, trial);
+    const Vector3 step = least_squares_step(jacobian, residual, curvature, rows, trial);
     for (int col = 0; col < 3; ++col) {
       if (trial[col] && ((at_upper[col] && step[col] > 0.0) || (at_lower[col] && step[col] < 0.0)))
         valid = false;
@@ -148,8 +165,11 @@ bool sway_yaw_root(const model::HydroParams& p, double sway_ref, double yaw_ref,
 // form; in full mode the sway and yaw demands solve the 2 x 2 system of sway_yaw_root. When
 // those demands lie within their bounds, the zero Y and N residuals make the result the
 // minimiser of eq. 2.5, the point the Gauss-Newton iteration below converges to. Otherwise
-// (a demand saturates and the residuals trade off through the couplings), or with gains for
-// which f is not monotone, it returns false and the iteration decides.
+// (a demand saturates and the residuals trade off through the couplings) it returns false
+// with those demands clamped into their bounds in `demand`, where the iteration starts: the
+// couplings (k7, k4, k8) move the minimiser only a little from there, so it needs a few
+// iterations where a start at zero needs many. With gains for which f is not monotone it
+// returns false and leaves `demand` as it was.
 bool closed_form(const model::HydroParams& p, const Vector3& force_ref, const Vector3& lower,
                  const Vector3& upper, AllocationMode mode, Vector3& demand) {
   if (!(p.k1 >= 0.0 && p.k9 > 0.0)) return false;
@@ -164,9 +184,9 @@ bool closed_form(const model::HydroParams& p, const Vector3& force_ref, const Ve
   } else if (!sway_yaw_root(p, force_ref.y(), force_ref.z() - k7 * x, y_d, n_d)) {
     return false;
   }
-  if (y_d < lower.y() || y_d > upper.y() || n_d < lower.z() || n_d > upper.z()) return false;
-  demand = Vector3(x_d, y_d, n_d);
-  return true;
+  const bool inside = y_d >= lower.y() && y_d <= upper.y() && n_d >= lower.z() && n_d <= upper.z();
+  demand = Vector3(x_d, y_d, n_d).cwiseMax(lower).cwiseMin(upper);
+  return inside;
 }
 
 void mark_saturated(const Vector3& demand, const Vector3& lower, const Vector3& upper,
@@ -189,6 +209,7 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
                                        ? std::array<bool, 3>{true, true, true}
                                        : std::array<bool, 3>{true, false, true};
   std::array<bool, 3> usable = rows;
+  const Vector3 row_mask(rows[0] ? 1.0 : 0.0, rows[1] ? 1.0 : 0.0, rows[2] ? 1.0 : 0.0);
 
   AllocationResult result;
   Vector3 demand = Vector3::Zero();
@@ -203,8 +224,12 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
     result.iterations = iteration + 1;
     const Vector3 residual = force_ref - model.thrust(demand);
     const model::Matrix3 jacobian = model.thrust_jacobian(demand);
+    // sum_i r_i grad^2 f_i over the rows in use (see least_squares_step).
+    const Vector3 curvature =
+        row_mask.cwiseProduct(residual).cwiseProduct(model.thrust_curvature(demand));
     std::array<bool, 3> free = usable;
-    const Vector3 step = bounded_step(jacobian, residual, demand, lower, upper, rows, usable, free);
+    const Vector3 step =
+        bounded_step(jacobian, residual, curvature, demand, lower, upper, rows, usable, free);
     // Damped step: halve until the cost does not grow (f has kinks at x_d = 0).
     Vector3 candidate = demand;
     double candidate_cost = cost;
@@ -218,6 +243,21 @@ AllocationResult allocate(const model::HydroModel& model, const Vector3& force_r
       candidate_cost = residual_norm(model, candidate, force_ref, rows);
       if (candidate_cost <= cost) break;
       scale *= 0.5;
+    }
+    // A step across x_d = 0 passes eq. 2.2's kink (k9 and k7 switch there), where a minimiser
+    // of the piecewise-smooth cost can sit and which halving only creeps towards: the point
+    // on the step at the kink is a candidate too.
+    if (free[0] && demand.x() * (demand.x() + step.x()) < 0.0) {
+      Vector3 kink = demand - (demand.x() / step.x()) * step;
+      kink.x() = 0.0;
+      for (int col = 1; col < 3; ++col) {
+        kink[col] = free[col] ? std::clamp(kink[col], lower[col], upper[col]) : demand[col];
+      }
+      const double kink_cost = residual_norm(model, kink, force_ref, rows);
+      if (kink_cost < std::min(candidate_cost, cost)) {
+        candidate = kink;
+        candidate_cost = kink_cost;
+      }
     }
     const double change = (candidate - demand).cwiseAbs().maxCoeff();
     if (candidate_cost > cost) break;

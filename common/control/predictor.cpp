@@ -41,8 +41,10 @@ VesselState StatePredictor::predict(const VesselState& measured,
   // sin/cos of the predicted heading: computed once, then turned by each step's dt r
   // (core::sincos_add, exact to rounding).
   core::SinCos heading = core::sincos(state.eta.psi_rad);
+  std::size_t slot = oldest_;
   for (std::size_t i = 0; i < sent_.size(); ++i) {
-    const Vector3& demand = sent_[(oldest_ + i) % sent_.size()];  // oldest first
+    const Vector3& demand = sent_[slot];  // oldest first
+    if (++slot == sent_.size()) slot = 0;
     const Vector3 nu = state.nu;
     const double psi = state.eta.psi_rad;
     state.eta.x_m += dt * (heading.cos * nu.x() - heading.sin * nu.y());

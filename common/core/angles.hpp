@@ -12,6 +12,8 @@ inline constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Smallest signed angle: maps any angle [rad] to [-pi, pi) (thesis section 2.5.3, "ssa").
 inline double ssa(double angle_rad) {
+  // Most angles are wrapped already (a heading after one step's turn): no fmod, no rounding.
+  if (angle_rad >= -kPi && angle_rad < kPi) return angle_rad;
   double wrapped = std::fmod(angle_rad + kPi, 2.0 * kPi);
   if (wrapped < 0.0) wrapped += 2.0 * kPi;
   return wrapped - kPi;

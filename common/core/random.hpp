@@ -4,28 +4,42 @@
 // does not change what another effect draws, and a run is replayable from its seed.
 #include <cmath>
 #include <cstdint>
-#include <random>
 
 namespace usv::core {
 
-/// SplitMix64 finaliser: a well-mixed 64-bit value from a seed and a stream id.
-inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+/// SplitMix64's output function: a well-mixed 64-bit value from any 64-bit input.
+inline std::uint64_t splitmix64_mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
 
-/// A deterministic random stream. Normal draws use the polar method on our own uniform draws so
-/// the sequence is the same with any standard library (std::normal_distribution is not
-/// specified).
+constexpr std::uint64_t kGoldenGamma = 0x9E3779B97F4A7C15ULL;  // 2^64 / golden ratio, odd
+
+/// A well-mixed 64-bit value from a seed and a stream id.
+inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
+  return splitmix64_mix(seed + kGoldenGamma * (stream + 1));
+}
+
+/// A deterministic random stream. The generator is SplitMix64 (Steele, Lea and Flood, 2014: a
+/// Weyl sequence through the mixer above; passes BigCrush, period 2^64, far beyond the 10^7
+/// draws of a long mission), started from the mixed (seed, stream id). It is a few cycles per
+/// draw where std::mt19937_64 refills 312 words at a time, and a mission draws a dozen normals
+/// per 0.1 s tick. Normal draws use the polar method on our own uniform draws, so the sequence
+/// is the same with any standard library (std::normal_distribution is not specified).
 class RandomStream {
  public:
   RandomStream() : RandomStream(0, 0) {}
-  RandomStream(std::uint64_t seed, std::uint64_t stream) : engine_(mix_seed(seed, stream)) {}
+  RandomStream(std::uint64_t seed, std::uint64_t stream) : state_(mix_seed(seed, stream)) {}
+
+  /// The next 64 random bits.
+  std::uint64_t next() {
+    state_ += kGoldenGamma;
+    return splitmix64_mix(state_);
+  }
 
   /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
   /// Standard normal N(0, 1): Marsaglia's polar method, a pair per accepted point of the unit
@@ -49,7 +63,7 @@ class RandomStream {
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
 
  private:
-  std::mt19937_64 engine_;
+  std::uint64_t state_;
   double spare_ = 0.0;
   bool has_spare_ = false;
 };

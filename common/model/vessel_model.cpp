@@ -138,6 +138,15 @@ Matrix3 HydroModel::thrust_jacobian(const Vector3& demand_pct) const {
   return jacobian;
 }
 
+Vector3 HydroModel::thrust_curvature(const Vector3& demand_pct) const {
+  const HydroParams& p = params_;
+  auto sign = [](double value) { return value > 0.0 ? 1.0 : value < 0.0 ? -1.0 : 0.0; };
+  const double scale = demand_pct.x() >= 0.0 ? p.k9 : 1.0;
+  // d2/dd2 (k d + k_q |d| d) = 2 k_q sgn(d); x = scale x_d in eq. 2.2.
+  return Vector3(2.0 * p.k1 * scale * scale * sign(demand_pct.x()),
+                 2.0 * p.k3 * sign(demand_pct.y()), 2.0 * p.k6 * sign(demand_pct.z()));
+}
+
 Matrix3 HydroModel::coriolis_matrix(const Vector3& nu) const {
   const double m = params_.m;
   const double m23 = m * params_.x_g;

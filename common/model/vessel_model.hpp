@@ -64,6 +64,10 @@ class HydroModel {
   Vector3 thrust(const Vector3& demand_pct) const;
   /// Partial derivatives of f with respect to the demands (for allocation).
   Matrix3 thrust_jacobian(const Vector3& demand_pct) const;
+  /// Second derivatives of f: [d2 X / d x_d2, d2 Y / d y_d2, d2 N / d n_d2], the only non-zero
+  /// entries of the three Hessians (each force is quadratic in its own demand; the x_d terms of
+  /// N and the n_d term of Y are linear). Zero at the kinks is as good as either side.
+  Vector3 thrust_curvature(const Vector3& demand_pct) const;
 
   const Matrix3& mass_matrix() const { return mass_; }
   const Matrix3& mass_inverse() const { return mass_inverse_; }

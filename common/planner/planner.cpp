@@ -679,6 +679,14 @@ PlannedPath Planner::plan_impl(const core::Pose2D& usv, const core::Pose2D& auv,
         key_poses(*space, best, turn_radius_m_, core::deg2rad(kKeyArcStep_deg));
     const std::vector<ArcPose> near =
         near_samples(*space, best, params_.search.waypoint_spacing_m, frame, kKeyNearRegions_m);
+    // A corner within 0.5 m of a dense sample gives way to it, so that near the regions the
+    // key waypoints stay as dense as the path (the sample is on the corner's arc anyway).
+    auto near_a_dense_sample = [&near](const ArcPose& corner) {
+      return std::any_of(near.begin(), near.end(), [&corner](const ArcPose& sample) {
+        return std::abs(sample.first - corner.first) < 0.5;
+      });
+    };
+    keys.erase(std::remove_if(keys.begin(), keys.end(), near_a_dense_sample), keys.end());
     keys.insert(keys.end(), near.begin(), near.end());
     std::stable_sort(keys.begin(), keys.end(),
                      [](const ArcPose& a, const ArcPose& b) { return a.first < b.first; });

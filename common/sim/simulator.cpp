@@ -116,9 +116,11 @@ void validate(const SimParams& p) {
 }
 
 namespace {
+Vector3 body_to_ned(const core::SinCos& heading, double x_m, double y_m) {
+  return Vector3(x_m * heading.cos - y_m * heading.sin, x_m * heading.sin + y_m * heading.cos, 0.0);
+}
 Vector3 body_to_ned(double psi_rad, double x_m, double y_m) {
-  return Vector3(x_m * std::cos(psi_rad) - y_m * std::sin(psi_rad),
-                 x_m * std::sin(psi_rad) + y_m * std::cos(psi_rad), 0.0);
+  return body_to_ned(core::sincos(psi_rad), x_m, y_m);
 }
 }  // namespace
 
@@ -176,10 +178,12 @@ Vector3 Simulator::usv_nu() const {
   return nu_r_ + model::rotation(eta_.z()).transpose() * current_ned_;
 }
 
-Vector3 Simulator::stinger_tip_ned() const {
+Vector3 Simulator::stinger_tip_ned() const { return stinger_tip_ned(core::sincos(eta_.z())); }
+
+Vector3 Simulator::stinger_tip_ned(const core::SinCos& heading) const {
   const model::StingerParams& tip = vessel_.params().stinger;
   return Vector3(eta_.x(), eta_.y(), 0.0) +
-         body_to_ned(eta_.z(), tip.tip_offset_x_m, tip.tip_offset_y_m);
+         body_to_ned(heading, tip.tip_offset_x_m, tip.tip_offset_y_m);
 }
 
 void Simulator::set_stinger(StingerState state) {
@@ -241,9 +245,13 @@ void Simulator::step(const Vector3& demand_pct, StingerCommand command) {
   }
 
   // 4. Physics at the internal step.
-  const Vector3 tip_before = stinger_tip_ned();
+  // The heading's sine and cosine serve the tip and the first physics step alike.
+  const core::SinCos heading_before = core::sincos(eta_.z());
+  const Vector3 tip_before = stinger_tip_ned(heading_before);
   const core::Pose2D nose_before = auv_nose_;
-  for (int i = 0; i < substeps_; ++i) physics_step(internal_dt_s_);
+  for (int i = 0; i < substeps_; ++i) {
+    physics_step(internal_dt_s_, i == 0 ? heading_before : core::sincos(eta_.z()));
+  }
   now_ns_ += core::from_seconds(params_.io_period_s);
 
   // 5. AUV, contact, measurements.
@@ -252,10 +260,9 @@ void Simulator::step(const Vector3& demand_pct, StingerCommand command) {
   take_measurements();
 }
 
-void Simulator::physics_step(double dt) {
-  // The heading's sine and cosine, once per step, for the first RK4 stage; the later stages
+void Simulator::physics_step(double dt, const core::SinCos& heading) {
+  // `heading`: the sine and cosine of eta_.z(), for the first RK4 stage; the later stages
   // turn them by their own heading change.
-  const core::SinCos heading = core::sincos(eta_.z());
   const Vector3& disturbance = disturbance_ned_;
   disturbance_body_ =
       Vector3(heading.cos * disturbance.x() + heading.sin * disturbance.y(),
@@ -331,17 +338,21 @@ void Simulator::move_auv(double dt) {
 void Simulator::check_contact(const Vector3& tip_before, const core::Pose2D& nose_before) {
   if (latched_) return;
   // Longitudinal (along the AUV heading, + ahead of the nose) and sideways (+ starboard of
-  // the AUV) coordinates of the tip relative to the nose.
-  auto along_across = [](const Vector3& tip, const core::Pose2D& nose) {
+  // the AUV) coordinates of the tip relative to the nose. The nose heading's sine and cosine
+  // are computed again only when the AUV turned over the step.
+  auto along_across = [](const Vector3& tip, const core::Pose2D& nose, const core::SinCos& h) {
     const double dx = tip.x() - nose.x_m;
     const double dy = tip.y() - nose.y_m;
-    const double c = std::cos(nose.psi_rad);
-    const double s = std::sin(nose.psi_rad);
-    return std::pair<double, double>(c * dx + s * dy, -s * dx + c * dy);
+    return std::pair<double, double>(h.cos * dx + h.sin * dy, -h.sin * dx + h.cos * dy);
   };
+  const core::SinCos nose_heading_before = core::sincos(nose_before.psi_rad);
+  const core::SinCos nose_heading_after = auv_nose_.psi_rad == nose_before.psi_rad
+                                              ? nose_heading_before
+                                              : core::sincos(auv_nose_.psi_rad);
   const Vector3 tip_after = stinger_tip_ned();
-  const auto [along_before, across_before] = along_across(tip_before, nose_before);
-  const auto [along_after, across_after] = along_across(tip_after, auv_nose_);
+  const auto [along_before, across_before] =
+      along_across(tip_before, nose_before, nose_heading_before);
+  const auto [along_after, across_after] = along_across(tip_after, auv_nose_, nose_heading_after);
   if (!contact_armed_) {
     if (along_after > 0.0) contact_armed_ = true;
     return;

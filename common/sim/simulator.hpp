@@ -116,6 +116,8 @@ class Simulator {
   model::Vector3 active_demand() const { return jet_demand_; }
   JetState jets() const { return jet_state(jet_demand_, params_.jets); }
   model::Vector3 stinger_tip_ned() const;
+  /// The same with the heading's sine and cosine given (the simulator has them for the step).
+  model::Vector3 stinger_tip_ned(const core::SinCos& heading) const;
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
   /// Once latched the AUV rides on the Stinger tip.
   bool auv_latched() const { return latched_; }
@@ -128,7 +130,7 @@ class Simulator {
  private:
   void advance_stinger(StingerCommand command);
   void refresh_model();
-  void physics_step(double dt);
+  void physics_step(double dt, const core::SinCos& heading);
   void move_auv(double dt);
   void check_contact(const model::Vector3& tip_before, const core::Pose2D& nose_before);
   void take_measurements();

@@ -17,6 +17,14 @@ TEST(SmallestSignedAngle, MapsIntoMinusPiToPi) {
   EXPECT_NEAR(ssa(7.0 * 2.0 * kPi + 0.25), 0.25, 1e-9);
 }
 
+TEST(SmallestSignedAngle, LeavesAWrappedAngleExactlyAsItIs) {
+  // No round trip through +pi and back: a tiny heading keeps its bits.
+  for (double angle : {1e-20, -1e-20, 0.3, -kPi, std::nextafter(kPi, 0.0)}) {
+    EXPECT_EQ(ssa(angle), angle);
+  }
+  EXPECT_TRUE(std::isnan(ssa(std::nan(""))));
+}
+
 TEST(SmallestSignedAngle, TakesTheShortTurnAcrossNorth) {
   // From 350 deg to 10 deg is +20 deg, not -340 deg.
   EXPECT_NEAR(ssa(usv::core::deg2rad(10.0) - usv::core::deg2rad(350.0)), usv::core::deg2rad(20.0),

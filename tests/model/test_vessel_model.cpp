@@ -75,6 +75,34 @@ TEST(VesselModel, JacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST(VesselModel, CurvatureIsTheOnlySecondDerivativeOfTheThrust) {
+  // Second central differences of f: on the diagonal d2 f_i / d d_i2 is thrust_curvature()[i],
+  // every other second derivative is zero (away from the kink at x_d = 0), for both tables and
+  // both signs of every demand.
+  for (const auto& params :
+       {usv::model::raised_stinger_table_2_3(), usv::model::submerged_stinger_table_2_2()}) {
+    const HydroModel model(params);
+    for (const Vector3& demand : {Vector3(-35.0, 12.0, 47.0), Vector3(40.0, -20.0, -60.0)}) {
+      const Vector3 curvature = model.thrust_curvature(demand);
+      const double h = 1e-2;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) {
+          Vector3 da = Vector3::Zero(), db = Vector3::Zero();
+          da(a) = h;
+          db(b) = h;
+          const Vector3 second = (model.thrust(demand + da + db) - model.thrust(demand + da - db) -
+                                  model.thrust(demand - da + db) + model.thrust(demand - da - db)) /
+                                 (4.0 * h * h);
+          for (int i = 0; i < 3; ++i) {
+            const double want = (a == b && b == i) ? curvature(i) : 0.0;
+            EXPECT_NEAR(second(i), want, 1e-6) << "f_" << i << " d" << a << " d" << b;
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(VesselModel, CoriolisDoesNoWork) {
   // nu^T C(nu) nu = 0 for the skew-symmetric rigid-body Coriolis matrix.
   const HydroModel model(usv::model::submerged_stinger_table_2_2());
