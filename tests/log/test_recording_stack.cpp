@@ -197,7 +197,10 @@ TEST(RecorderKill, KilledMidMissionKeepsEveryMessageOlderThanOneSecond) {
       ASSERT_EQ(seq, next) << topic;
       ++next;
     }
-    EXPECT_GT(next, 1000u) << topic;
+    // At least 50 s of the mission at 10 Hz, so the hole check covers a real stretch (the
+    // kill comes 1.5 s of wall time after TRANSIT -> APPROACH, ~51 s into calm seed 3; how far
+    // the synchronous stack gets in that 1.5 s depends on the machine: ~96 s here).
+    EXPECT_GT(next, 500u) << topic;
   }
 
   // The reference reader opens the cut file and finds the same messages.

@@ -285,12 +285,19 @@ TEST_F(SecuredDomain, PayloadsAreEncryptedOnTheWire) {
     return {in_shm, capture.available() && capture.contains(pattern)};
   };
 
-  // Secured: the stack's identities.
+  // Secured: the stack's identities. Each stage says when it is done, so that a run that
+  // stops somewhere (one did, once, under load, at an unknown point) shows where.
   const auto start = Clock::now();
+  auto stage = [&start](const char* what) {
+    std::printf("%.1f s: %s\n", std::chrono::duration<double>(Clock::now() - start).count(), what);
+    std::fflush(stdout);
+  };
   dds::Participant guidance(secured_options(domain_, *pki_, "guidance"));
   dds::Participant controller(secured_options(domain_, *pki_, "controller"));
+  stage("secured participants created");
   const double secret = 41.2345678901234;  // within the 60 % surge bound
   const auto [secured_shm, secured_udp] = exchange(guidance, controller, secret);
+  stage("secured exchange done");
   bool echoed = false;
   for (const auto& o : outputs_since(start)) echoed = echoed || o.demand.surge_pct() == secret;
   EXPECT_TRUE(echoed) << "the gateway did not pass the demand on (nothing was exchanged)";
@@ -304,9 +311,12 @@ TEST_F(SecuredDomain, PayloadsAreEncryptedOnTheWire) {
                          kConfig + "qos/usv_qos.xml", "--domain", std::to_string(plain_domain),
                          "--clock", "wall"});
   ASSERT_TRUE(plain_gateway.wait_for_output("TRIPPED: no demand since startup", 30s));
+  stage("plain gateway up");
   dds::Participant plain_guidance(plain_options(plain_domain, "plain_guidance"));
   dds::Participant plain_controller(plain_options(plain_domain, "plain_controller"));
+  stage("plain participants created");
   const auto [plain_shm, plain_udp] = exchange(plain_guidance, plain_controller, 43.2109876543219);
+  stage("plain exchange done");
   EXPECT_TRUE(plain_shm || plain_udp)
       << "on a plain domain the payload must be visible (else the check proves nothing)";
   std::printf("payload visible: secured shm %d udp %d; plain shm %d udp %d\n", secured_shm,
