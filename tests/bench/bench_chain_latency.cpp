@@ -1,7 +1,8 @@
 // Sensor-to-actuator latency of the process chain over DDS (DESIGN.md section 2): from the
 // moment a navigation sample (sim/nav_raw) is published to the moment the thrust demand made
 // from it (jet/thrust_demand) arrives at the jets' reader, through the real processes
-//   nav_ingest -> (auv_tracker) -> guidance -> controller -> jet_gateway
+//   nav_ingest -> auv_tracker -> guidance -> controller -> jet_gateway
+// (guidance waits for the nav/state and the auv/state of the same sample)
 // with the planner running beside them. This program plays the vessel: it runs the simulator
 // (sim::Simulator, seeded as the stack's) in-process, is the stack's clock (sim/clock), and
 // publishes sim/nav_raw, sim/auv_fix and stinger/state each tick; the jets' answer is applied
@@ -65,6 +66,8 @@ struct ProbeOptions {
   int seed = 1;
   int domain = 0;
   int rt_priority = 0;
+  bool stages = false;                // also time the arrival of each intermediate topic
+  std::string transport = "profile";  // dds::Transport of the probe and the services
 };
 
 pid_t spawn(const std::vector<std::string>& argv) {
@@ -115,7 +118,10 @@ int run(const ProbeOptions& o) {
                                   qos,
                                   "--clock",
                                   "sim"};
-    if (o.rt_priority > 0)
+    argv.insert(argv.end(), {"--transport", o.transport});
+    // As the systemd units run them: the 10 Hz chain under SCHED_FIFO, the planner (whose
+    // searches take tens of milliseconds of CPU) at normal priority.
+    if (o.rt_priority > 0 && exe != "usv-planner")
       argv.insert(argv.end(), {"--rt-priority", std::to_string(o.rt_priority)});
     children.push_back(spawn(argv));
   }
@@ -135,20 +141,25 @@ int run(const ProbeOptions& o) {
   }
   auto& stop = dds::StopSignal::install();
   std::mutex mutex;
-  std::unordered_map<std::uint64_t, core::TimeNs> control_stamp;  // control seq -> nav stamp
+  std::unordered_map<std::uint64_t, core::TimeNs> control_stamp;        // control seq -> nav stamp
+  std::unordered_map<core::TimeNs, Clock::time_point> control_arrival;  // nav stamp -> when
   std::vector<std::pair<std::uint64_t, Clock::time_point>> jet_arrivals;  // control seq, when
   std::map<std::string, msg::Health> health;
   int exit_code = 0;
   {
-    dds::Participant participant({o.domain, qos, "usv_participant", "latency_probe"});
+    dds::ParticipantOptions participant_options{o.domain, qos, "usv_participant", "latency_probe"};
+    participant_options.transport = dds::parse_transport(o.transport, "--transport");
+    dds::Participant participant(participant_options);
     dds::Publisher<msg::NavRaw> nav_writer(participant, dds::topics::kNavRaw);
     dds::Publisher<msg::AuvFix> fix_writer(participant, dds::topics::kAuvFix);
     dds::Publisher<msg::StingerState> stinger_writer(participant, dds::topics::kStingerState);
     dds::Publisher<msg::SimClock> clock_writer(participant, dds::topics::kSimClock);
     dds::Subscriber<msg::ThrustDemand>::Options control_options;
     control_options.on_sample = [&](const msg::ThrustDemand& d) {
+      const auto now = Clock::now();
       std::lock_guard<std::mutex> lock(mutex);
       control_stamp[d.seq()] = d.stamp_ns();
+      control_arrival[d.stamp_ns()] = now;
     };
     dds::Subscriber<msg::ThrustDemand> control(participant, dds::topics::kControlThrustDemand,
                                                control_options);
@@ -162,6 +173,42 @@ int run(const ProbeOptions& o) {
     };
     dds::Subscriber<msg::ThrustDemand> jets(participant, dds::topics::kJetThrustDemand,
                                             jet_options);
+    // --stages: when each intermediate output of loop k reaches this process (keyed by the
+    // nav stamp each carries), to show which hop of the chain the time goes to. Off by
+    // default: every extra reader is one more delivery for the services' writers.
+    const std::vector<std::string> stage_names{"nav/state", "auv/state", "guidance/reference"};
+    std::vector<std::unordered_map<core::TimeNs, Clock::time_point>> stage_arrivals(
+        stage_names.size());
+    auto stage_recorder = [&](std::size_t stage) {
+      return [&, stage](core::TimeNs stamp) {
+        const auto now = Clock::now();
+        std::lock_guard<std::mutex> lock(mutex);
+        stage_arrivals[stage].emplace(stamp, now);
+      };
+    };
+    std::unique_ptr<dds::Subscriber<msg::NavState>> nav_stage;
+    std::unique_ptr<dds::Subscriber<msg::AuvState>> auv_stage;
+    std::unique_ptr<dds::Subscriber<msg::GuidanceReference>> reference_stage;
+    if (o.stages) {
+      dds::Subscriber<msg::NavState>::Options nav_options;
+      nav_options.on_sample = [record = stage_recorder(0)](const msg::NavState& m) {
+        record(m.stamp_ns());
+      };
+      nav_stage = std::make_unique<dds::Subscriber<msg::NavState>>(
+          participant, dds::topics::kNavState, nav_options);
+      dds::Subscriber<msg::AuvState>::Options auv_options;
+      auv_options.on_sample = [record = stage_recorder(1)](const msg::AuvState& m) {
+        record(m.stamp_ns());
+      };
+      auv_stage = std::make_unique<dds::Subscriber<msg::AuvState>>(
+          participant, dds::topics::kAuvState, auv_options);
+      dds::Subscriber<msg::GuidanceReference>::Options reference_options;
+      reference_options.on_sample = [record = stage_recorder(2)](const msg::GuidanceReference& m) {
+        record(m.stamp_ns());
+      };
+      reference_stage = std::make_unique<dds::Subscriber<msg::GuidanceReference>>(
+          participant, dds::topics::kGuidanceReference, reference_options);
+    }
     dds::Subscriber<msg::StingerCommand> stinger_commands(participant,
                                                           dds::topics::kStingerCommand);
     dds::Subscriber<msg::Health> health_reader(participant, dds::topics::kHealth);
@@ -285,6 +332,28 @@ int run(const ProbeOptions& o) {
         latency_ms.push_back(std::chrono::duration<double, std::milli>(arrival - sent[k]).count());
       }
     }
+    std::string stage_line;
+    if (o.stages) {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto add_stage = [&](const std::string& name,
+                           const std::unordered_map<core::TimeNs, Clock::time_point>& arrivals) {
+        std::vector<double> ms;
+        for (const auto& [stamp, arrival] : arrivals) {
+          const auto k = static_cast<std::size_t>((stamp + io_ns / 2) / io_ns);
+          if (static_cast<int>(k) < o.warmup || k >= static_cast<std::size_t>(measured_end))
+            continue;
+          ms.push_back(std::chrono::duration<double, std::milli>(arrival - sent[k]).count());
+        }
+        std::sort(ms.begin(), ms.end());
+        char text[160];
+        std::snprintf(text, sizeof(text), "  %-22s p50 %.3f  p99 %.3f ms (%zu samples)\n",
+                      name.c_str(), percentile(ms, 0.50), percentile(ms, 0.99), ms.size());
+        stage_line += text;
+      };
+      for (std::size_t i = 0; i < stage_names.size(); ++i)
+        add_stage(stage_names[i], stage_arrivals[i]);
+      add_stage("control/thrust_demand", control_arrival);
+    }
     std::sort(latency_ms.begin(), latency_ms.end());
     int unanswered = 0;
     for (int k = o.warmup; k < measured_end; ++k)
@@ -311,6 +380,10 @@ int run(const ProbeOptions& o) {
         percentile(latency_ms, 0.999), latency_ms.empty() ? 0.0 : latency_ms.back(), over_period,
         static_cast<unsigned long long>(misses), static_cast<unsigned long long>(trips));
     std::printf("deadline misses by service:%s\n", per_service.c_str());
+    if (o.stages) {
+      std::printf("arrival at this process after the nav sample's publication, by stage:\n%s",
+                  stage_line.c_str());
+    }
     // A miss is counted 150 ms of stack time after the last sample and reported at the next
     // health report (1 s of stack time): within 1 s of wall time plus that of a stall.
     const std::vector<test::StallProbe::Stall> stalls = probe.stop();
@@ -361,6 +434,12 @@ int main(int argc, char** argv) {
   args.option("--bin", o.bin, "folder of the usv-* executables (default: this program's)", "DIR");
   args.option("--rt-priority", o.rt_priority,
               "run the services under SCHED_FIFO at this priority; 0: normal", "N");
+  args.option("--transport", o.transport,
+              "DDS transport of the probe and the services: profile (the QoS file's shared "
+              "memory and UDP, as usv-stack) or udp (loopback UDP only, as the systemd units)",
+              "NAME");
+  args.flag("--stages", o.stages,
+            "also print when each intermediate topic arrives (adds readers to the chain)");
   args.parse_or_exit(argc, argv);
   if (!(o.rate_hz > 0.0) || o.rate_hz > 2000.0 || o.loops < 1 || o.warmup < 0) {
     std::cerr << "bench_chain_latency: --rate in (0, 2000], --loops >= 1, --warmup >= 0\n";

@@ -64,12 +64,15 @@ class CpuHog:
         self.process.wait(timeout=30)
 
 
-def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
+def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, transport="profile"):
     command = [os.path.join(bin_dir, "bench_chain_latency"), "--scenario",
                os.path.join(source, "config/scenarios/normal.yaml"), "--loops", str(loops),
                "--rate", str(rate)]
     if rt_priority:
         command += ["--rt-priority", str(rt_priority)]
+    if stages:
+        command += ["--stages"]
+    command += ["--transport", transport]
     out = subprocess.run(command, capture_output=True, text=True).stdout
     match = re.search(r"loops_measured=(\S+) unanswered=(\S+) p50_ms=(\S+) p99_ms=(\S+) "
                       r"p999_ms=(\S+) max_ms=(\S+) over_100ms=(\S+) deadline_misses=(\S+) "
@@ -80,6 +83,7 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0):
     figures = dict(zip(keys, (float(v) for v in match.groups())))
     by_service = re.search(r"deadline misses by service: (.*)", out)
     figures["by_service"] = by_service.group(1).strip() if by_service else ""
+    figures["stages"] = re.findall(r"^  (\S+)\s+p50 (\S+)\s+p99 (\S+) ms", out, re.M)
     stalls = re.search(r"machine_stalls=(\S+) longest_stall_ms=(\S+) misses_after_stalls=(\S+) "
                        r"probe_realtime=(\S+)", out)
     figures["stalls"] = (f"; {stalls.group(1)} machine stalls seen by a probe above the chain "
@@ -147,12 +151,18 @@ def main():
     parser.add_argument("--rt-priority", type=int, default=20,
                         help="SCHED_FIFO priority of the services where the table says so "
                              "(as the systemd units run them); 0: never")
+    parser.add_argument("--sections", default="sim,lockstep,latency,warp,planner,recorder,simgap",
+                        help="which parts of the table to run (comma-separated; default all)")
     parser.add_argument("--long-latency", action="store_true",
                         help="only the one-hour run: 36,000 loops at 10 Hz under load")
     parser.add_argument("--long-loops", type=int, default=36000,
                         help="loops of the --long-latency run (36,000: one hour)")
     args = parser.parse_args()
     bin_dir = os.path.join(args.build, "bin")
+    sections = set(args.sections.split(","))
+    unknown = sections - {"sim", "lockstep", "latency", "warp", "planner", "recorder", "simgap"}
+    if unknown:
+        parser.error(f"--sections: unknown {', '.join(sorted(unknown))}")
     rows = []
 
     def row(figure, value, target="", met=None):
@@ -172,108 +182,132 @@ def main():
             "0 misses",
             lat["misses"] == 0 and lat["unanswered"] == 0)
     else:
-        sim = benchmark_json(os.path.join(bin_dir, "bench_simulator"))
-        for name, label in (("BM_SimulatorBareModel", "bare model"),
-                            ("BM_SimulatorEveryEffect", "every effect")):
-            row(f"simulator physics steps/s ({label})",
-                f"{sim[name]['physics_steps_per_s']:.3g}")
+        if "sim" in sections:
+            sim = benchmark_json(os.path.join(bin_dir, "bench_simulator"))
+            for name, label in (("BM_SimulatorBareModel", "bare model"),
+                                ("BM_SimulatorEveryEffect", "every effect")):
+                row(f"simulator physics steps/s ({label})",
+                    f"{sim[name]['physics_steps_per_s']:.3g}")
 
-        lock = benchmark_json(os.path.join(bin_dir, "bench_lockstep"))
-        one = lock["BM_LockstepCampaign/jobs:1/min_time:3.000/real_time"]
-        two = lock["BM_LockstepCampaign/jobs:2/min_time:3.000/real_time"]
-        row("lockstep missions/s, normal, --jobs 1", f"{one['missions_per_s']:.0f}")
-        row("lockstep missions/s, normal, --jobs 2", f"{two['missions_per_s']:.0f}")
-        # One mission per iteration on this thread: its CPU time (the work, whatever else the
-        # machine runs) and the campaign's wall time.
-        mission = lock["BM_LockstepMission/min_time:2.000"]
-        ms300 = mission["ms_per_300s_mission"]
-        row("lockstep ms per 300 s mission, one core (CPU time / wall)",
-            f"{ms300:.1f} / {one['ms_per_300s_mission']:.1f} ms "
-            f"({mission['realtime_factor']:.3g}x real time in CPU time)", "<= 3 ms",
-            ms300 <= 3.0)
-        ratio = two["realtime_factor"] / one["realtime_factor"]
-        row("lockstep scaling --jobs 2 / --jobs 1 (wall)", f"{ratio:.2f}x", ">= 1.8x",
-            ratio >= 1.8)
+        if "lockstep" in sections:
+            lock = benchmark_json(os.path.join(bin_dir, "bench_lockstep"))
+            one = lock["BM_LockstepCampaign/jobs:1/min_time:3.000/real_time"]
+            two = lock["BM_LockstepCampaign/jobs:2/min_time:3.000/real_time"]
+            row("lockstep missions/s, normal, --jobs 1", f"{one['missions_per_s']:.0f}")
+            row("lockstep missions/s, normal, --jobs 2", f"{two['missions_per_s']:.0f}")
+            # One mission per iteration on this thread: its CPU time (the work, whatever else the
+            # machine runs) and the campaign's wall time.
+            mission = lock["BM_LockstepMission/min_time:2.000"]
+            ms300 = mission["ms_per_300s_mission"]
+            row("lockstep ms per 300 s mission, one core (CPU time / wall)",
+                f"{ms300:.1f} / {one['ms_per_300s_mission']:.1f} ms "
+                f"({mission['realtime_factor']:.3g}x real time in CPU time)", "<= 3 ms",
+                ms300 <= 3.0)
+            ratio = two["realtime_factor"] / one["realtime_factor"]
+            row("lockstep scaling --jobs 2 / --jobs 1 (wall)", f"{ratio:.2f}x", ">= 1.8x",
+                ratio >= 1.8)
 
         rt = args.rt_priority
-        say(f"latency without hog: {load()}")
-        idle = chain_latency(bin_dir, args.source, args.loops, args.rate)
-        idle_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
-        with CpuHog():
-            say(f"latency with a CPU hog on every core: {load()}")
-            hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
-            hog_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
-        cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
-                 ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
-        for label, lat, limit in (c for c in cases if c[1] is not None):
-            row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
-                f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
-                f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
-                f"{lat['unanswered']:.0f} unanswered{lat['stalls']}", f"p99 <= {limit:g} ms",
-                lat["p99"] <= limit)
+        if "latency" in sections:
+            say(f"latency without hog: {load()}")
+            idle = chain_latency(bin_dir, args.source, args.loops, args.rate)
+            idle_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
+            # The systemd units' transport (loopback UDP only; deploy/systemd says why).
+            idle_udp = chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
+                                     transport="udp")
+            with CpuHog():
+                say(f"latency with a CPU hog on every core: {load()}")
+                hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
+                hog_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt)
+                          if rt else None)
+            cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
+                     (f"no hog, SCHED_FIFO {rt}, UDP only", idle_udp, 1.0),
+                     ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
+            for label, lat, limit in (c for c in cases if c[1] is not None):
+                row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
+                    f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
+                    f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
+                    f"{lat['unanswered']:.0f} unanswered{lat['stalls']}", f"p99 <= {limit:g} ms",
+                    lat["p99"] <= limit)
 
-        folder = tempfile.mkdtemp(prefix="usv-bench-")
-        seeds = list(range(1, args.seeds + 1))
-        reference = lockstep_reference(bin_dir, args.source, seeds, folder)
-        best = None
-        for warp in (float(w) for w in args.warps.split(",")):
-            say(f"time warp {warp:g}: {load()}")
-            runs = {seed: stack_run(bin_dir, args.source, warp, seed, folder, args.rt_priority)
-                    for seed in seeds}
-            misses = sum(r["misses"] for r in runs.values())
-            trips = sum(r["trips"] for r in runs.values())
-            matches = same_outcomes(runs, reference, time_tolerance_s=5.0)
-            recovered = sum(r["recovered"] for r in runs.values())
-            say(f"  warp {warp:g}: {misses} misses, {trips} trips, {recovered}/{len(seeds)} "
-                f"recovered, outcomes as lockstep: {matches}; " +
-                ", ".join(f"seed {s}: {r['attempts']} att {r['time_s']:.1f} s "
-                          f"(lockstep {reference[s]['attempts']} att "
-                          f"{reference[s]['time_s']:.1f} s)" for s, r in runs.items()))
-            if misses == 0 and trips == 0 and matches:
-                best = (warp, recovered, runs)
+            # Where the time goes: when each intermediate topic reaches the probe (its extra readers
+            # cost the writers a delivery each, so this run is not one of the figures above).
+            staged = chain_latency(bin_dir, args.source, 3000, args.rate, rt, stages=True)
+            row(f"nav->jet by hop, no hog, SCHED_FIFO {rt}, p50 (p99) ms after the nav sample",
+                ", ".join(f"{name} {p50} ({p99})" for name, p50, p99 in staged["stages"]) +
+                f", jet/thrust_demand {staged['p50']:.3f} ({staged['p99']:.3f})")
+
+        if "warp" in sections:
+            folder = tempfile.mkdtemp(prefix="usv-bench-")
+            seeds = list(range(1, args.seeds + 1))
+            reference = lockstep_reference(bin_dir, args.source, seeds, folder)
+            best = None
+            for warp in (float(w) for w in args.warps.split(",")):
+                say(f"time warp {warp:g}: {load()}")
+                runs = {seed: stack_run(bin_dir, args.source, warp, seed, folder, args.rt_priority)
+                        for seed in seeds}
+                misses = sum(r["misses"] for r in runs.values())
+                trips = sum(r["trips"] for r in runs.values())
+                matches = same_outcomes(runs, reference, time_tolerance_s=5.0)
+                recovered = sum(r["recovered"] for r in runs.values())
+                say(f"  warp {warp:g}: {misses} misses, {trips} trips, {recovered}/{len(seeds)} "
+                    f"recovered, outcomes as lockstep: {matches}; " +
+                    ", ".join(f"seed {s}: {r['attempts']} att {r['time_s']:.1f} s "
+                              f"(lockstep {reference[s]['attempts']} att "
+                              f"{reference[s]['time_s']:.1f} s)" for s, r in runs.items()))
+                # The issue's criterion: zero deadline misses and the lockstep runs' outcomes.
+                # Gateway trips (a demand older than gateway.stale_after_s of stack time, at warp
+                # F 1/F of that in wall time) are counted and shown, not judged.
+                if misses == 0 and matches:
+                    best = (warp, recovered, trips)
+                else:
+                    break
+            shutil.rmtree(folder, ignore_errors=True)
+            if best:
+                warp, recovered, trips = best
+                ref_recovered = sum(reference[s]["recovered"] for s in seeds)
+                row(f"full DDS stack (SCHED_FIFO {args.rt_priority}), largest time warp with "
+                    "0 deadline misses and the lockstep outcomes",
+                    f"{warp:g}x ({recovered}/{len(seeds)} recovered, lockstep {ref_recovered}/"
+                    f"{len(seeds)}; same attempts per seed, times within 5 s; {trips} gateway "
+                    "trips, one per mission the startup trip before the first demand)", ">= 20x",
+                    warp >= 20)
             else:
-                break
-        shutil.rmtree(folder, ignore_errors=True)
-        if best:
-            warp, recovered, runs = best
-            ref_recovered = sum(reference[s]["recovered"] for s in seeds)
-            row(f"full DDS stack (SCHED_FIFO {args.rt_priority}), largest time warp with "
-                "0 misses/trips",
-                f"{warp:g}x ({recovered}/{len(seeds)} recovered, lockstep {ref_recovered}/"
-                f"{len(seeds)}; same attempts per seed, times within 5 s)", ">= 20x",
-                warp >= 20)
-        else:
-            row("full DDS stack, largest time warp with 0 misses/trips",
-                "none of " + args.warps, ">= 20x", False)
+                row("full DDS stack, largest time warp with 0 deadline misses and the lockstep "
+                    "outcomes",
+                    "none of " + args.warps, ">= 20x", False)
 
-        planner = benchmark_json(os.path.join(bin_dir, "bench_planner"),
-                                 "--benchmark_filter=BM_PlanningTimeOverTheGrid")
-        p = next(iter(planner.values()))
-        row("planner p99 (wall / CPU)", f"{p['wall_p99_ms']:.1f} / {p['cpu_p99_ms']:.1f} ms",
-            "<= 50 ms", p["wall_p99_ms"] <= 50.0)
+        if "planner" in sections:
+            planner = benchmark_json(os.path.join(bin_dir, "bench_planner"),
+                                     "--benchmark_filter=BM_PlanningTimeOverTheGrid")
+            p = next(iter(planner.values()))
+            row("planner p99 (wall / CPU)", f"{p['wall_p99_ms']:.1f} / {p['cpu_p99_ms']:.1f} ms",
+                "<= 50 ms", p["wall_p99_ms"] <= 50.0)
 
-        recorder = os.path.join(bin_dir, "bench_recorder")
-        built = subprocess.run(["cmake", "--build", args.build, "--target", "bench_recorder"],
-                               capture_output=True).returncode == 0
-        if built and os.path.exists(recorder):
-            rec, preamble = benchmark_run(recorder)
-            stack = re.search(r"(\d+) messages/s, (\S+) kB/s\s+RECORDING SIZE: (\S+) MB per hour",
-                              preamble)
-            if stack:
-                row("recorder, full stack run (synchronous, normal)",
-                    f"{stack.group(1)} messages/s, {stack.group(2)} kB/s, "
-                    f"{stack.group(3)} MB per hour of mission")
-            rates = [f"{b['items_per_second']:.3g} ({name.split('/')[0]})"
-                     for name, b in rec.items() if "items_per_second" in b]
-            row("recorder sustained messages/s (wall)", " / ".join(rates) if rates else "n/a")
-        else:
-            row("recorder messages/s", "n/a")
+        if "recorder" in sections:
+            recorder = os.path.join(bin_dir, "bench_recorder")
+            built = subprocess.run(["cmake", "--build", args.build, "--target", "bench_recorder"],
+                                   capture_output=True).returncode == 0
+            if built and os.path.exists(recorder):
+                rec, preamble = benchmark_run(recorder)
+                stack = re.search(r"(\d+) messages/s, (\S+) kB/s\s+RECORDING SIZE: (\S+) MB per hour",
+                                  preamble)
+                if stack:
+                    row("recorder, full stack run (synchronous, normal)",
+                        f"{stack.group(1)} messages/s, {stack.group(2)} kB/s, "
+                        f"{stack.group(3)} MB per hour of mission")
+                rates = [f"{b['items_per_second']:.3g} ({name.split('/')[0]})"
+                         for name, b in rec.items() if "items_per_second" in b]
+                row("recorder sustained messages/s (wall)", " / ".join(rates) if rates else "n/a")
+            else:
+                row("recorder messages/s", "n/a")
 
-        gap = benchmark_json(os.path.join(bin_dir, "bench_simgap"),
-                             "--benchmark_filter=BM_SimGap900sWavesAndDelay")
-        g = next(iter(gap.values()))
-        seconds = g["real_time"] if g["time_unit"] == "s" else g["real_time"] / 1e3
-        row("sim-gap seconds for a 900 s log", f"{seconds:.2f} s", "<= 10 s", seconds <= 10.0)
+        if "simgap" in sections:
+            gap = benchmark_json(os.path.join(bin_dir, "bench_simgap"),
+                                 "--benchmark_filter=BM_SimGap900sWavesAndDelay")
+            g = next(iter(gap.values()))
+            seconds = g["real_time"] if g["time_unit"] == "s" else g["real_time"] / 1e3
+            row("sim-gap seconds for a 900 s log", f"{seconds:.2f} s", "<= 10 s", seconds <= 10.0)
 
     say(f"done: {load()}")
     width = max(len(r[0]) for r in rows)

@@ -63,9 +63,15 @@ inline bool shm_contains(const std::string& pattern) {
   for (std::filesystem::directory_iterator it("/dev/shm", ec), end; !ec && it != end;
        it.increment(ec)) {
     if (it->path().filename().string().rfind("fastrtps_", 0) != 0) continue;
-    std::ifstream in(it->path(), std::ios::binary);
-    const std::string content((std::istreambuf_iterator<char>(in)),
-                              std::istreambuf_iterator<char>());
+    // One read of the whole segment (a byte-wise stream iterator took ~1 s per call once the
+    // suite's other tests had left a few hundred megabytes of segments).
+    std::ifstream in(it->path(), std::ios::binary | std::ios::ate);
+    const std::streamoff size = in.tellg();
+    if (size <= 0) continue;
+    std::string content(static_cast<std::size_t>(size), '\0');
+    in.seekg(0);
+    in.read(content.data(), size);
+    content.resize(static_cast<std::size_t>(in.gcount()));
     if (content.find(pattern) != std::string::npos) return true;
   }
   return false;

@@ -18,6 +18,7 @@
 #include "dds/subscriber.hpp"
 #include "dds/topics.hpp"
 #include "security_support.hpp"
+#include "support/hang_watchdog.hpp"
 
 namespace usv::test {
 namespace {
@@ -58,6 +59,8 @@ class SecuredDomain : public ::testing::Test {
     jets_ = new dds::Subscriber<msg::ThrustDemand>(*monitor_, dds::topics::kJetThrustDemand, o);
   }
   static void TearDownTestSuite() {
+    test::HangWatchdog watchdog(60s);
+    watchdog.stage("suite teardown");
     delete jets_;
     delete monitor_;
     delete gateway_;
@@ -285,13 +288,12 @@ TEST_F(SecuredDomain, PayloadsAreEncryptedOnTheWire) {
     return {in_shm, capture.available() && capture.contains(pattern)};
   };
 
-  // Secured: the stack's identities. Each stage says when it is done, so that a run that
-  // stops somewhere (one did, once, under load, at an unknown point) shows where.
+  // Secured: the stack's identities. Each stage says when it is done, and the watchdog prints
+  // the stacks if the test is still running after 120 s (it takes ~15 s), so that a run that
+  // stops somewhere (three did, once each, under load, at an unknown point) shows where.
   const auto start = Clock::now();
-  auto stage = [&start](const char* what) {
-    std::printf("%.1f s: %s\n", std::chrono::duration<double>(Clock::now() - start).count(), what);
-    std::fflush(stdout);
-  };
+  test::HangWatchdog watchdog(120s);
+  auto stage = [&watchdog](const char* what) { watchdog.stage(what); };
   dds::Participant guidance(secured_options(domain_, *pki_, "guidance"));
   dds::Participant controller(secured_options(domain_, *pki_, "controller"));
   stage("secured participants created");
@@ -321,6 +323,7 @@ TEST_F(SecuredDomain, PayloadsAreEncryptedOnTheWire) {
       << "on a plain domain the payload must be visible (else the check proves nothing)";
   std::printf("payload visible: secured shm %d udp %d; plain shm %d udp %d\n", secured_shm,
               secured_udp, plain_shm, plain_udp);
+  stage("checks done; stopping the plain gateway and deleting the participants");
 }
 
 }  // namespace
