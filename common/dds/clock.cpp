@@ -65,8 +65,10 @@ SimulatedClock::SimulatedClock(Participant& participant, ReaderEventCallback on_
     if (!started()) return std::nullopt;
     return SampleGate::Now{now_ns(), time_warp()};
   };
-  options.on_sample = [this](const msg::SimClock& tick) {
+  options.on_sample = [this, &participant](const msg::SimClock& tick) {
     advance(tick.stamp_ns(), tick.time_warp());
+    // Loops that act on stack time (the gateway's stale check) wake with the clock.
+    participant.notify_data();
   };
   subscriber_ = std::make_unique<Subscriber<msg::SimClock>>(participant, topics::kSimClock,
                                                             std::move(options));

@@ -16,11 +16,13 @@
 // and is reported as kRecovered. What a service does with stale input is the service's
 // decision (jet_gateway: zero demand). Fast DDS 2.9 gives no deadline callback to a reader
 // that never received anything, so Options::startup_timeout covers startup: the take calls
-// (or check_startup_timeout()) report kStartupTimeout once and mark the input stale.
+// (or check_startup_timeout(), which a reader with on_sample needs called periodically)
+// report kStartupTimeout once and mark the input stale.
 //
 // Two ways to receive: poll with take_next()/take_latest()/take_all() (e.g. after
-// Participant::wait_for_data()), or give Options::on_sample, which is called on the DDS
-// listener thread for each accepted sample (then do not poll). ReaderEvent callbacks run on
+// Participant::wait_for_data(), which this reader's arrivals wake), or give
+// Options::on_sample, which is called on the DDS listener thread for each accepted sample
+// (then do not poll; such arrivals do not wake wait_for_data()). ReaderEvent callbacks run on
 // DDS threads too; keep them short and thread-safe.
 #include <atomic>
 #include <chrono>
@@ -182,8 +184,13 @@ class Subscriber {
     void on_data_available(eprosima::fastdds::dds::DataReader*) override {
       std::lock_guard<std::mutex> lock(owner_.callback_mutex_);
       if (owner_.closing_) return;
-      owner_.participant_.notify_data();
-      if (!owner_.options_.on_sample) return;
+      // A polled reader wakes Participant::wait_for_data(); one with on_sample does not, so
+      // that a sample handled here costs no second thread wake (the handler calls
+      // notify_data() itself when a waiting loop has work from it).
+      if (!owner_.options_.on_sample) {
+        owner_.participant_.notify_data();
+        return;
+      }
       while (auto sample = owner_.take_next()) owner_.options_.on_sample(*sample);
     }
     void on_requested_deadline_missed(

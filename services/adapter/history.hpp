@@ -1,7 +1,10 @@
 #pragma once
 // A short history of stamped samples, to pair inputs of the same tick that arrive on
-// different topics (e.g. the controller pairs guidance/reference k with nav/state k).
+// different topics (e.g. the controller pairs guidance/reference k with nav/state k), and the
+// queue of the samples that trigger a tick while they wait for their partner.
+#include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <optional>
 
@@ -39,6 +42,46 @@ class StampedHistory {
  private:
   std::size_t capacity_;
   std::deque<T> samples_;
+};
+
+/// The samples that each trigger one tick of a service (the controller's guidance/reference,
+/// guidance's nav/state), oldest first, with the time each arrived, so that a trigger waits
+/// for its partner (on another topic) at most a given time. Bounded: when the computation
+/// is held up, the oldest triggers go first (counted), as a depth-limited DDS history would
+/// drop them.
+template <class T>
+class TriggerQueue {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit TriggerQueue(std::size_t capacity = 16) : capacity_(capacity) {}
+  void push(const T& sample, Clock::time_point arrived) {
+    queue_.push_back({sample, arrived});
+    while (queue_.size() > capacity_) {
+      queue_.pop_front();
+      ++dropped_;
+    }
+  }
+  /// The oldest waiting trigger, or nullptr.
+  const T* front() const { return queue_.empty() ? nullptr : &queue_.front().sample; }
+  /// How long the oldest trigger has waited by `now` (zero when none waits).
+  Clock::duration waited(Clock::time_point now) const {
+    return queue_.empty() ? Clock::duration::zero() : now - queue_.front().arrived;
+  }
+  void pop() { queue_.pop_front(); }
+  void clear() { queue_.clear(); }
+  bool empty() const { return queue_.empty(); }
+  std::size_t size() const { return queue_.size(); }
+  /// Triggers dropped because the queue was full.
+  std::uint64_t dropped() const { return dropped_; }
+
+ private:
+  struct Entry {
+    T sample;
+    Clock::time_point arrived;
+  };
+  std::size_t capacity_;
+  std::deque<Entry> queue_;
+  std::uint64_t dropped_ = 0;
 };
 
 }  // namespace usv::adapter

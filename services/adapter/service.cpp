@@ -227,6 +227,10 @@ void Service::hold_if_trapped() {
   log("FAULT INJECTION: compute loop released after " + std::to_string(held_s) + " s wall");
 }
 
+bool Service::computes_on_arrival() const {
+  return !options_.sync && !(options_.fault_injection && g_compute_trapped.load());
+}
+
 void Service::set_health(msg::HealthLevel level, const std::string& text) {
   std::lock_guard<std::mutex> lock(health_mutex_);
   level_ = level;

@@ -111,19 +111,52 @@ class Service {
   std::chrono::nanoseconds input_wait() const;
 
   /// Fault-injection hook (the "heartbeat trap" of the fault tests): when fault injection is
-  /// enabled and SIGUSR1 has arrived, blocks the calling thread - the loop that computes the
-  /// service's outputs - until SIGUSR2 (or a stop). The DDS threads keep running, so the
-  /// service's writers stay alive for DDS liveliness while it publishes nothing. Call it at
-  /// the top of the compute loop and wherever that loop waits. No effect when disabled.
+  /// enabled and SIGUSR1 has arrived, blocks the calling thread - the service's main loop -
+  /// until SIGUSR2 (or a stop), and meanwhile the on_arrival() handlers compute nothing. The
+  /// DDS threads keep running, so the service's writers stay alive for DDS liveliness while
+  /// it publishes nothing. Call it at the top of the main loop and wherever that loop waits.
+  /// No effect when disabled.
   void hold_if_trapped();
+
+  /// Computing on arrival. Outside sync mode a service computes on the DDS listener thread
+  /// that delivers the input completing a tick, so each hop of the control chain costs one
+  /// thread wake, not two (the listener's, then the compute loop's). Handlers made by
+  /// on_arrival() and the service's main loop take turns under compute_lock(): the main loop
+  /// takes it once per pass, so a computation that hangs holds up tick() too, and with it the
+  /// systemd watchdog pings. In sync mode the main loop does all computing: its waits for
+  /// acknowledgements and plans would block the listener thread that delivers them.
+  std::unique_lock<std::mutex> compute_lock() {
+    return std::unique_lock<std::mutex>(compute_mutex_);
+  }
+  /// False in sync mode and while the fault-injection trap holds the main loop (then the
+  /// handlers only store, and the main loop, once released, computes what is left).
+  bool computes_on_arrival() const;
+  /// A Subscriber::Options::on_sample handler: under compute_lock(), store(sample), then, if
+  /// computes_on_arrival(), compute(), which returns whether inputs are still waiting (for
+  /// their partner or a timeout). The main loop is woken when it has work: always in sync
+  /// mode, else when something is left waiting.
+  template <class T>
+  std::function<void(const T&)> on_arrival(std::function<void(const T&)> store,
+                                           std::function<bool()> compute) {
+    return [this, store = std::move(store), compute = std::move(compute)](const T& sample) {
+      bool main_loop_has_work = true;
+      {
+        std::lock_guard<std::mutex> lock(compute_mutex_);
+        store(sample);
+        if (computes_on_arrival()) main_loop_has_work = compute();
+      }
+      if (main_loop_has_work) participant_->notify_data();
+    };
+  }
 
   /// Health state and counters; published by tick() at health_period_s (wall time).
   void set_health(msg::HealthLevel level, const std::string& text);
   void set_counter(const std::string& name, std::uint64_t value);
-  /// Publishes the health report when due; call from the main loop - the loop that computes
-  /// the outputs, and only from it: under systemd (systemd_notify.hpp) its first call says
-  /// READY=1 and every call may ping the watchdog, so a loop that hangs (or is held by the
-  /// fault-injection trap) stops the pings and systemd restarts the service.
+  /// Publishes the health report when due; call from the main loop (under compute_lock()),
+  /// and only from it: under systemd (systemd_notify.hpp) its first call says READY=1 and
+  /// every call may ping the watchdog, so a loop that hangs, a computation that hangs holding
+  /// the compute lock, or the fault-injection trap stops the pings and systemd restarts the
+  /// service.
   void tick();
   /// Publishes the health report now.
   void publish_health();
@@ -155,6 +188,7 @@ class Service {
   std::atomic<std::uint64_t> rejected_{0};
   std::array<std::atomic<std::uint64_t>, dds::kRejectKinds> rejected_by_{};
   std::mutex log_mutex_;
+  std::mutex compute_mutex_;  // see compute_lock()
 };
 
 /// Blocks (polling `take`) until `ready()` holds, `timeout` passes or a stop is requested.

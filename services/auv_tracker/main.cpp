@@ -1,9 +1,11 @@
 // usv-auv-tracker: the AUV's fixes (sim/auv_fix: slower than the nav rate, irregular, may drop
 // out) to a tracked AUV state (auv/state) at the nav rate: one per nav/state sample, predicted
-// to its stamp, with the age of the newest fix and the pose-change flag of section 6.3.
+// to its stamp, with the age of the newest fix and the pose-change flag of section 6.3, made
+// as the nav/state arrives (on the DDS listener thread, Service::on_arrival).
 #include <string>
 
 #include "adapter/convert.hpp"
+#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "geodesy/geodesy.hpp"
 #include "ingest/pose_change.hpp"
@@ -24,45 +26,38 @@ int run(const adapter::ServiceOptions& options) {
   // max_innovation_m + speed_margin_m_s x dt).
   ingest::PositionJumpGate fix_gate(config.stack.auv_fix_gate);
 
-  dds::Subscriber<msg::AuvFix> fixes(service.participant(), dds::topics::kAuvFix,
-                                     service.event_reader_options<msg::AuvFix>());
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState,
-                                     service.control_reader_options<msg::NavState>());
   dds::Publisher<msg::AuvState> state_writer(service.participant(), dds::topics::kAuvState);
-  service.log("ready");
-  service.publish_health();
 
   std::uint64_t fix_count = 0, published = 0, changes = 0, fix_jumps = 0, fix_reinits = 0;
   double last_heading = 0.0;
   bool was_valid = false;
-  while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
-    // Fixes first: the simulator sends a tick's fix before its navigation sample.
-    auto take_fixes = [&] {
-      for (const msg::AuvFix& f : fixes.take_all()) {
-        const model::Vector3 ned = frame.to_ned({f.latitude_deg(), f.longitude_deg(), 0.0});
-        const ingest::GatedPosition gated =
-            fix_gate.step(f.stamp_ns(), ned.x(), ned.y(), 0.0, 0.0, 0.0);
-        if (gated.rejected) {
-          if (fix_jumps++ % 10 == 0) {
-            service.log("AUV fix jump rejected: " + std::to_string(gated.innovation_m) +
-                        " m from the last accepted fix");
-          }
-          continue;
-        }
-        if (gated.reinitialised) {
-          ++fix_reinits;
-          service.log("sustained AUV fix jump accepted: re-initialised");
-        }
-        if (f.heading_valid()) last_heading = f.heading_rad();
-        tracker.fix(f.stamp_ns(), core::Pose2D{ned.x(), ned.y(), last_heading});
-        ++fix_count;
+  // Fixes are applied as they arrive: the simulator sends a tick's fix before its navigation
+  // sample. Called under the service's compute lock, as is estimate_pending.
+  auto apply_fix = [&](const msg::AuvFix& f) {
+    const model::Vector3 ned = frame.to_ned({f.latitude_deg(), f.longitude_deg(), 0.0});
+    const ingest::GatedPosition gated =
+        fix_gate.step(f.stamp_ns(), ned.x(), ned.y(), 0.0, 0.0, 0.0);
+    if (gated.rejected) {
+      if (fix_jumps++ % 10 == 0) {
+        service.log("AUV fix jump rejected: " + std::to_string(gated.innovation_m) +
+                    " m from the last accepted fix");
       }
-    };
-    take_fixes();
-    for (const msg::NavState& n : nav.take_all()) {
-      take_fixes();
+      return;
+    }
+    if (gated.reinitialised) {
+      ++fix_reinits;
+      service.log("sustained AUV fix jump accepted: re-initialised");
+    }
+    if (f.heading_valid()) last_heading = f.heading_rad();
+    tracker.fix(f.stamp_ns(), core::Pose2D{ned.x(), ned.y(), last_heading});
+    ++fix_count;
+  };
+  adapter::TriggerQueue<msg::NavState> pending;
+  // One auv/state per nav/state, as it arrives (Service::on_arrival), or from the main loop in
+  // sync mode.
+  auto estimate_pending = [&] {
+    for (; !pending.empty(); pending.pop()) {
+      const msg::NavState& n = *pending.front();
       const mission::AuvEstimate estimate = tracker.estimate(n.stamp_ns());
       const bool changed = estimate.valid && pose_change.update(estimate.nose);
       if (changed) ++changes;
@@ -74,6 +69,25 @@ int run(const adapter::ServiceOptions& options) {
       state_writer.publish(s);
       ++published;
     }
+    return false;
+  };
+  auto fix_options = service.event_reader_options<msg::AuvFix>();
+  fix_options.on_sample = service.on_arrival<msg::AuvFix>(apply_fix, estimate_pending);
+  dds::Subscriber<msg::AuvFix> fixes(service.participant(), dds::topics::kAuvFix, fix_options);
+  auto nav_options = service.control_reader_options<msg::NavState>();
+  nav_options.on_sample = service.on_arrival<msg::NavState>(
+      [&](const msg::NavState& n) { pending.push(n, std::chrono::steady_clock::now()); },
+      estimate_pending);
+  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
+  service.log("ready");
+  service.publish_health();
+
+  while (!service.stop().requested()) {
+    service.hold_if_trapped();
+    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
+    const auto computing = service.compute_lock();
+    nav.check_startup_timeout();  // readers that compute on arrival are not polled
+    estimate_pending();
     const bool stale = nav.stale();
     service.set_health(stale || !was_valid
                            ? (published ? msg::HEALTH_DEGRADED : msg::HEALTH_STARTING)
@@ -85,6 +99,7 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("pose_changes", changes);
     service.set_counter("fix_jumps_rejected", fix_jumps);
     service.set_counter("fix_jump_reinits", fix_reinits);
+    service.set_counter("nav_dropped", pending.dropped());
     service.tick();
   }
   return 0;

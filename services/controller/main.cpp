@@ -1,7 +1,7 @@
 // usv-controller: heading and surge control over DDS. On each guidance/reference sample k it
-// pairs nav/state k, runs control::Controller::step() once (predictor eq. 3.1, the law of the
-// phase, allocation eq. 2.5 within the phase's bounds) and publishes control/thrust_demand
-// stamped with the reference's time.
+// pairs nav/state k (computing as the second of the two arrives, Service::on_arrival), runs
+// control::Controller::step() once (predictor eq. 3.1, the law of the phase, allocation eq. 2.5
+// within the phase's bounds) and publishes control/thrust_demand stamped with the reference's time.
 #include <string>
 
 #include "adapter/convert.hpp"
@@ -18,49 +18,70 @@ int run(const adapter::ServiceOptions& options) {
   const lockstep::ScenarioParams& sp = config.setup.scenario.params;
   control::Controller controller(config.setup.preset, config.setup.controller_vessel, sp.predictor);
 
-  dds::Subscriber<msg::GuidanceReference> references(
-      service.participant(), dds::topics::kGuidanceReference,
-      service.control_reader_options<msg::GuidanceReference>());
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState,
-                                     service.control_reader_options<msg::NavState>());
   dds::Publisher<msg::ThrustDemand> demand_writer(service.participant(),
                                                   dds::topics::kControlThrustDemand);
   adapter::StampedHistory<msg::NavState> nav_history;
-  service.log("ready: preset " + (options.preset.empty() ? sp.preset : options.preset));
-  service.publish_health();
-
+  struct AcceptedReference {
+    control::Reference reference;
+    core::TimeNs stamp_ns;
+    std::uint64_t seq;
+  };
+  adapter::TriggerQueue<AcceptedReference> pending;
   std::uint64_t demands = 0, bad_references = 0, unpaired = 0;
-  while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
-    for (const auto& n : nav.take_all()) nav_history.add(n);
-    for (const msg::GuidanceReference& m : references.take_all()) {
-      control::Reference reference;
-      const std::string problem = adapter::from_msg(m, reference);
-      if (!problem.empty()) {
-        ++bad_references;
-        service.log("reference rejected: " + problem);
-        continue;
-      }
-      const core::TimeNs t = m.stamp_ns();
-      adapter::wait_until(
-          service,
-          [&] {
-            for (const auto& n : nav.take_all()) nav_history.add(n);
-            return nav_history.at(t).has_value();
-          },
-          service.input_wait());
+  // A reference is computed on once nav/state of its stamp is in, or, after the input wait,
+  // with the newest one before it. Called under the service's compute lock, as the input
+  // that completes the pair arrives (Service::on_arrival) and from the main loop (timeouts,
+  // sync mode). Returns whether a reference is still waiting.
+  auto control_pending = [&] {
+    const auto now = std::chrono::steady_clock::now();
+    for (; !pending.empty(); pending.pop()) {
+      const AcceptedReference& m = *pending.front();
+      const core::TimeNs t = m.stamp_ns;
       auto n = nav_history.at(t);
       if (!n) {
+        if (pending.waited(now) < service.input_wait()) return true;
         ++unpaired;
         n = nav_history.latest_until(t);
         if (!n) continue;
       }
-      const control::ControllerOutput out = controller.step(reference, adapter::from_msg(*n), t);
-      msg::ThrustDemand d = adapter::to_msg(out.demand_pct, t, m.seq());
+      const control::ControllerOutput out = controller.step(m.reference, adapter::from_msg(*n), t);
+      msg::ThrustDemand d = adapter::to_msg(out.demand_pct, t, m.seq);
       demand_writer.publish(d);
       ++demands;
     }
+    return false;
+  };
+  auto reference_options = service.control_reader_options<msg::GuidanceReference>();
+  reference_options.on_sample = service.on_arrival<msg::GuidanceReference>(
+      [&](const msg::GuidanceReference& m) {
+        control::Reference reference;
+        const std::string problem = adapter::from_msg(m, reference);
+        if (!problem.empty()) {
+          ++bad_references;
+          service.log("reference rejected: " + problem);
+          return;
+        }
+        pending.push({reference, m.stamp_ns(), m.seq()}, std::chrono::steady_clock::now());
+      },
+      control_pending);
+  dds::Subscriber<msg::GuidanceReference> references(
+      service.participant(), dds::topics::kGuidanceReference, reference_options);
+  auto nav_options = service.control_reader_options<msg::NavState>();
+  nav_options.on_sample = service.on_arrival<msg::NavState>(
+      [&](const msg::NavState& n) { nav_history.add(n); }, control_pending);
+  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
+  service.log("ready: preset " + (options.preset.empty() ? sp.preset : options.preset));
+  service.publish_health();
+
+  bool waiting = false;
+  while (!service.stop().requested()) {
+    service.hold_if_trapped();
+    service.participant().wait_for_data(std::chrono::milliseconds(waiting ? 2 : 50),
+                                        &service.stop());
+    const auto computing = service.compute_lock();
+    references.check_startup_timeout();  // readers that compute on arrival are not polled
+    nav.check_startup_timeout();
+    waiting = control_pending();
     const bool stale = references.stale() || nav.stale();
     service.set_health(
         stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
@@ -68,6 +89,7 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("demands", demands);
     service.set_counter("bad_references", bad_references);
     service.set_counter("nav_unpaired", unpaired);
+    service.set_counter("references_dropped", pending.dropped());
     service.tick();
   }
   return 0;

@@ -1,6 +1,7 @@
 // usv-guidance: guidance and the mission state machine (figure 4.1, section 6.3) over DDS.
 // On each nav/state sample k it pairs auv/state k, takes the newest stinger/state and plan,
-// runs mission::GuidanceMission::step() once, and publishes the controller's reference
+// runs mission::GuidanceMission::step() once (as the second of nav/state k and auv/state k
+// arrives, Service::on_arrival), and publishes the controller's reference
 // (guidance/reference), the Stinger command on a change (stinger/command) and the mission
 // state on every phase change, on every plan request and at 1 Hz (mission/state).
 // Plans are requested as in the lockstep runner: on entering TRANSIT, and, with the OMPL
@@ -24,14 +25,6 @@ int run(const adapter::ServiceOptions& options) {
   const lockstep::ScenarioParams& sp = config.setup.scenario.params;
   mission::GuidanceMission mission(sp.mission, config.setup.preset, config.setup.vessel.stinger);
 
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState,
-                                     service.control_reader_options<msg::NavState>());
-  dds::Subscriber<msg::AuvState> auv(service.participant(), dds::topics::kAuvState,
-                                     service.control_reader_options<msg::AuvState>());
-  dds::Subscriber<msg::StingerState> stinger(service.participant(), dds::topics::kStingerState,
-                                             service.event_reader_options<msg::StingerState>());
-  dds::Subscriber<msg::PlannedPath> plans(service.participant(), dds::topics::kPlanPath,
-                                          service.event_reader_options<msg::PlannedPath>());
   dds::Publisher<msg::MissionState> mission_writer(service.participant(),
                                                    dds::topics::kMissionState);
   dds::Publisher<msg::StingerCommand> stinger_writer(service.participant(),
@@ -40,8 +33,8 @@ int run(const adapter::ServiceOptions& options) {
   dds::Publisher<msg::GuidanceReference> reference_writer(service.participant(),
                                                           dds::topics::kGuidanceReference);
   adapter::StampedHistory<msg::AuvState> auv_history;
-  service.log("ready");
-  service.publish_health();
+  adapter::TriggerQueue<msg::NavState> pending;
+  std::vector<msg::PlannedPath> plan_inbox;
 
   double stinger_fraction = 0.0;
   core::TimeNs plan_request_ns = -1;  // the tick a plan is wanted for (TRANSIT entry, replan)
@@ -55,10 +48,16 @@ int run(const adapter::ServiceOptions& options) {
   core::TimeNs phase_since_ns = 0, last_mission_report_ns = -1;
   std::string last_reason = "start";
   std::uint64_t ticks = 0, unpaired = 0;
-  bool stinger_known = false, said_waiting = false;
+  bool stinger_received = false, stinger_known = false, said_waiting = false;
+  // Synchronous mode: the plan requested at tick plan_awaited_ns must be in place before the
+  // next tick, as in lockstep; the next nav/state waits for it (at most plan_wait_s).
+  core::TimeNs plan_awaited_ns = -1;
+  std::chrono::steady_clock::time_point plan_awaited_since;
 
   auto apply_plans = [&] {
-    for (const msg::PlannedPath& p : plans.take_all()) {
+    std::vector<msg::PlannedPath> arrived;
+    arrived.swap(plan_inbox);
+    for (const msg::PlannedPath& p : arrived) {
       if (p.stamp_ns() != plan_request_ns || p.plan_id() == applied_plan_id) continue;
       if (mission.phase() != mission::Phase::kTransit) continue;
       std::vector<core::Pose2D> path;
@@ -90,39 +89,43 @@ int run(const adapter::ServiceOptions& options) {
     last_mission_report_ns = t_ns;
   };
 
-  while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
-    for (const auto& a : auv.take_all()) auv_history.add(a);
-    for (const auto& s : stinger.take_all()) stinger_fraction = s.submerged_fraction();
+  // One step per nav/state, once auv/state of its stamp is in (or, after the input wait, with
+  // the newest one before it). Called under the service's compute lock, as the input that
+  // completes a tick arrives (Service::on_arrival) and from the main loop (timeouts, sync
+  // mode). Returns whether a nav/state is still waiting.
+  auto step_pending = [&] {
     apply_plans();
     if (!stinger_known) {
       // The mission's first decision depends on the Stinger (down: an attempt is under way),
       // so no step before its state is known; navigation samples meanwhile are dropped.
-      if (stinger.ever_received()) {
-        stinger_known = true;
-      } else {
-        if (!nav.take_all().empty() && !said_waiting) {
+      if (!stinger_received) {
+        if (!pending.empty() && !said_waiting) {
           service.log("waiting for stinger/state before the first step");
           said_waiting = true;
         }
-        service.tick();
-        continue;
+        pending.clear();
+        return false;
       }
+      stinger_known = true;
     }
-    for (const msg::NavState& n : nav.take_all()) {
+    const auto now = std::chrono::steady_clock::now();
+    for (; !pending.empty(); pending.pop()) {
+      if (plan_awaited_ns >= 0) {
+        if (applied_plan_for_ns != plan_awaited_ns &&
+            now - plan_awaited_since < adapter::seconds(config.stack.sync.plan_wait_s)) {
+          return true;
+        }
+        if (applied_plan_for_ns != plan_awaited_ns) {
+          service.log("requested plan did not arrive in time: going on without");
+        }
+        plan_awaited_ns = -1;
+      }
+      const msg::NavState& n = *pending.front();
       const core::TimeNs t = n.stamp_ns();
       // auv/state k comes from the tracker, which runs on the same nav/state k.
-      adapter::wait_until(
-          service,
-          [&] {
-            for (const auto& a : auv.take_all()) auv_history.add(a);
-            return auv_history.at(t).has_value();
-          },
-          service.input_wait());
-      for (const auto& s : stinger.take_all()) stinger_fraction = s.submerged_fraction();
       auto a = auv_history.at(t);
       if (!a) {
+        if (pending.waited(now) < service.input_wait()) return true;
         ++unpaired;
         a = auv_history.latest_until(t);
       }
@@ -178,17 +181,51 @@ int run(const adapter::ServiceOptions& options) {
       msg::GuidanceReference reference =
           adapter::to_msg(out.reference, out.phase, out.diagnostics, n.seq());
       reference_writer.publish(reference);
-      // Synchronous mode: the plan must be in place before tick k+1, as in lockstep.
       if (plan_wanted && service.sync()) {
-        const bool got = adapter::wait_until(
-            service,
-            [&] {
-              apply_plans();
-              return applied_plan_for_ns == t;
-            },
-            adapter::seconds(config.stack.sync.plan_wait_s));
-        if (!got) service.log("requested plan did not arrive in time: going on without");
+        plan_awaited_ns = t;
+        plan_awaited_since = std::chrono::steady_clock::now();
       }
+    }
+    return false;
+  };
+  auto nav_options = service.control_reader_options<msg::NavState>();
+  nav_options.on_sample = service.on_arrival<msg::NavState>(
+      [&](const msg::NavState& n) { pending.push(n, std::chrono::steady_clock::now()); },
+      step_pending);
+  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
+  auto auv_options = service.control_reader_options<msg::AuvState>();
+  auv_options.on_sample = service.on_arrival<msg::AuvState>(
+      [&](const msg::AuvState& a) { auv_history.add(a); }, step_pending);
+  dds::Subscriber<msg::AuvState> auv(service.participant(), dds::topics::kAuvState, auv_options);
+  auto stinger_options = service.event_reader_options<msg::StingerState>();
+  stinger_options.on_sample = service.on_arrival<msg::StingerState>(
+      [&](const msg::StingerState& state) {
+        stinger_fraction = state.submerged_fraction();
+        stinger_received = true;
+      },
+      step_pending);
+  dds::Subscriber<msg::StingerState> stinger(service.participant(), dds::topics::kStingerState,
+                                             stinger_options);
+  auto plan_options = service.event_reader_options<msg::PlannedPath>();
+  plan_options.on_sample = service.on_arrival<msg::PlannedPath>(
+      [&](const msg::PlannedPath& p) { plan_inbox.push_back(p); }, step_pending);
+  dds::Subscriber<msg::PlannedPath> plans(service.participant(), dds::topics::kPlanPath,
+                                          plan_options);
+  service.log("ready");
+  service.publish_health();
+
+  bool waiting = false;
+  while (!service.stop().requested()) {
+    service.hold_if_trapped();
+    service.participant().wait_for_data(std::chrono::milliseconds(waiting ? 2 : 50),
+                                        &service.stop());
+    const auto computing = service.compute_lock();
+    nav.check_startup_timeout();  // readers that compute on arrival are not polled
+    auv.check_startup_timeout();
+    waiting = step_pending();
+    if (!stinger_known) {
+      service.tick();
+      continue;
     }
     const bool stale = nav.stale();
     service.set_health(stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
@@ -197,6 +234,7 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("ticks", ticks);
     service.set_counter("auv_state_unpaired", unpaired);
     service.set_counter("attempt", static_cast<std::uint64_t>(mission.attempt()));
+    service.set_counter("nav_dropped", pending.dropped());
     service.tick();
   }
   return 0;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "adapter/convert.hpp"
+#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "control/gateway.hpp"
 
@@ -24,55 +25,37 @@ int run(const adapter::ServiceOptions& options) {
   control::JetGateway gateway(config.stack.gateway);
   const double stale_after_s = config.stack.gateway.stale_after_s;
 
-  std::mutex bounds_mutex;
   // By the guidance/reference's stamp, which the demand made from it carries: unlike the
   // writer's seq it stays unique when guidance restarts (a new writer counts from 1 again).
   std::map<core::TimeNs, msg::DemandBounds> reference_bounds;
-  auto reference_options = service.control_reader_options<msg::GuidanceReference>();
-  reference_options.startup_timeout = std::chrono::nanoseconds(0);
-  reference_options.on_sample = [&](const msg::GuidanceReference& r) {
-    std::lock_guard<std::mutex> lock(bounds_mutex);
-    reference_bounds[r.stamp_ns()] = r.bounds();
-    while (reference_bounds.size() > 64) reference_bounds.erase(reference_bounds.begin());
-  };
-  dds::Subscriber<msg::GuidanceReference> references(
-      service.participant(), dds::topics::kGuidanceReference, reference_options);
-  dds::Subscriber<msg::MissionState> mission(service.participant(), dds::topics::kMissionState,
-                                             service.event_reader_options<msg::MissionState>());
-  dds::Subscriber<msg::ThrustDemand> demands(service.participant(),
-                                             dds::topics::kControlThrustDemand,
-                                             service.control_reader_options<msg::ThrustDemand>());
-  dds::Publisher<msg::ThrustDemand> jet_writer(service.participant(),
-                                               dds::topics::kJetThrustDemand);
-  dds::Publisher<msg::KeepAlive> keep_alive_writer(service.participant(),
-                                                   dds::topics::kJetKeepAlive);
-  service.log("ready: stale after " + std::to_string(config.stack.gateway.stale_after_s) +
-              " s of the stack clock or a missed deadline");
-  service.publish_health();
-
   std::optional<msg::DemandBounds> mission_bounds;
   bool tripped = true;
   bool ever_fresh = false;
+  bool stopped = false;  // after the loop: the last output is the zero below
   std::string trip_reason = "no demand since startup";
   std::uint64_t trips = 0, rearms = 0, forwarded = 0, watchdog = 0, no_bounds = 0;
   core::TimeNs newest_stamp = 0, last_publish_stamp = -1;
   auto last_publish_wall = std::chrono::steady_clock::now();
   const auto wall_period = std::chrono::milliseconds(100);
-  service.log("TRIPPED: " + trip_reason + " (zero demand)");
+  adapter::TriggerQueue<msg::ThrustDemand> arrived;                   // demands not yet forwarded
+  const dds::Subscriber<msg::ThrustDemand>* demand_reader = nullptr;  // set once it exists
+  dds::Publisher<msg::ThrustDemand> jet_writer(service.participant(),
+                                               dds::topics::kJetThrustDemand);
+  dds::Publisher<msg::KeepAlive> keep_alive_writer(service.participant(),
+                                                   dds::topics::kJetKeepAlive);
 
-  while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(10), &service.stop());
-    for (const auto& m : mission.take_all()) mission_bounds = m.bounds();
-    const std::vector<msg::ThrustDemand> fresh = demands.take_all();
+  // Sends the fresh demands on, or, when a tick went by without one (or the held one has gone
+  // stale), the watchdog output. Called under the service's compute lock, as a demand arrives
+  // (Service::on_arrival) and from the main loop every 10 ms.
+  auto forward = [&] {
+    if (stopped) return false;
+    std::vector<msg::ThrustDemand> fresh;
+    for (; !arrived.empty(); arrived.pop()) fresh.push_back(*arrived.front());
     std::uint64_t source_seq = 0;
     for (const msg::ThrustDemand& d : fresh) {
       std::optional<msg::DemandBounds> bounds;
-      {
-        std::lock_guard<std::mutex> lock(bounds_mutex);
-        const auto it = reference_bounds.find(d.stamp_ns());
-        if (it != reference_bounds.end()) bounds = it->second;
-      }
+      const auto it = reference_bounds.find(d.stamp_ns());
+      if (it != reference_bounds.end()) bounds = it->second;
       if (!bounds) bounds = mission_bounds;
       control::DemandLimits limits{0.0, 0.0, 0.0};  // no known bounds: nothing passes
       if (bounds) {
@@ -91,12 +74,9 @@ int run(const adapter::ServiceOptions& options) {
     const bool stack_due =
         (last_publish_stamp >= 0 && now - last_publish_stamp >= 2 * core::kControlPeriodNs) ||
         (!tripped && ever_fresh && core::to_seconds(now - newest_stamp) > stale_after_s);
-    if (fresh.empty() && !wall_due && !stack_due) {
-      service.tick();
-      continue;
-    }
+    if (fresh.empty() && !wall_due && !stack_due) return false;
     const control::GatewayOutput out = gateway.output(now);
-    const bool deadline_stale = fresh.empty() && demands.stale();
+    const bool deadline_stale = fresh.empty() && demand_reader != nullptr && demand_reader->stale();
     std::string reason;
     if (!ever_fresh) {
       reason = "no demand since startup";
@@ -137,7 +117,50 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("forwarded", forwarded);
     service.set_counter("watchdog_outputs", watchdog);
     service.set_counter("rejected_nonfinite", static_cast<std::uint64_t>(gateway.rejected_count()));
+    service.set_counter("demands_dropped", arrived.dropped());
+    return false;
+  };
+  auto reference_options = service.control_reader_options<msg::GuidanceReference>();
+  reference_options.startup_timeout = std::chrono::nanoseconds(0);
+  reference_options.on_sample = service.on_arrival<msg::GuidanceReference>(
+      [&](const msg::GuidanceReference& r) {
+        reference_bounds[r.stamp_ns()] = r.bounds();
+        while (reference_bounds.size() > 64) reference_bounds.erase(reference_bounds.begin());
+      },
+      [] { return false; });
+  dds::Subscriber<msg::GuidanceReference> references(
+      service.participant(), dds::topics::kGuidanceReference, reference_options);
+  auto mission_options = service.event_reader_options<msg::MissionState>();
+  mission_options.on_sample = service.on_arrival<msg::MissionState>(
+      [&](const msg::MissionState& m) { mission_bounds = m.bounds(); }, [] { return false; });
+  dds::Subscriber<msg::MissionState> mission(service.participant(), dds::topics::kMissionState,
+                                             mission_options);
+  auto demand_options = service.control_reader_options<msg::ThrustDemand>();
+  demand_options.on_sample = service.on_arrival<msg::ThrustDemand>(
+      [&](const msg::ThrustDemand& d) { arrived.push(d, std::chrono::steady_clock::now()); },
+      forward);
+  dds::Subscriber<msg::ThrustDemand> demands(service.participant(),
+                                             dds::topics::kControlThrustDemand, demand_options);
+  {
+    const auto computing = service.compute_lock();
+    demand_reader = &demands;
+  }
+  service.log("ready: stale after " + std::to_string(config.stack.gateway.stale_after_s) +
+              " s of the stack clock or a missed deadline");
+  service.publish_health();
+  service.log("TRIPPED: " + trip_reason + " (zero demand)");
+
+  while (!service.stop().requested()) {
+    service.hold_if_trapped();
+    service.participant().wait_for_data(std::chrono::milliseconds(10), &service.stop());
+    const auto computing = service.compute_lock();
+    demands.check_startup_timeout();  // readers that compute on arrival are not polled
+    forward();
     service.tick();
+  }
+  {
+    const auto computing = service.compute_lock();
+    stopped = true;
   }
   // Leave the jets at zero on a clean stop.
   msg::ThrustDemand zero = adapter::to_msg(control::Vector3::Zero(), service.clock().now_ns(), 0);

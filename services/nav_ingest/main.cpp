@@ -1,12 +1,14 @@
 // usv-nav-ingest: the vessel's navigation (sim/nav_raw: geodetic position, NED heading, BODY
 // velocities) to the stack's navigation state (nav/state) in the local NED frame with the
 // origin at the AUV nose, position jumps rejected (section 5.1.4), sway and yaw rate
-// low-pass filtered (section 3.3.4). One nav/state per sim/nav_raw sample: it triggers the
-// control chain.
+// low-pass filtered (section 3.3.4). One nav/state per sim/nav_raw sample, made as the
+// sample arrives (on the DDS listener thread, Service::on_arrival): it triggers the control
+// chain.
 #include <cmath>
 #include <string>
 
 #include "adapter/convert.hpp"
+#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "control/nav_filter.hpp"
 #include "core/angles.hpp"
@@ -23,19 +25,16 @@ int run(const adapter::ServiceOptions& options) {
   ingest::PositionJumpGate gate(config.stack.position_gate);
   control::NavIngestFilter filter(config.setup.scenario.params.nav_filter);
 
-  dds::Subscriber<msg::NavRaw> raw(service.participant(), dds::topics::kNavRaw,
-                                   service.control_reader_options<msg::NavRaw>());
   dds::Publisher<msg::NavState> state_writer(service.participant(), dds::topics::kNavState);
-  service.log("ready: origin " + std::to_string(config.stack.origin.latitude_deg) + ", " +
-              std::to_string(config.stack.origin.longitude_deg));
-  service.publish_health();
 
   std::uint64_t samples = 0, rejected_jumps = 0, reinits = 0, no_fix = 0;
   double last_north = 0.0, last_east = 0.0;
-  while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
-    for (const msg::NavRaw& r : raw.take_all()) {
+  adapter::TriggerQueue<msg::NavRaw> pending;
+  // One nav/state per sample, as it arrives (Service::on_arrival), or from the main loop in
+  // sync mode. Called under the service's compute lock.
+  auto ingest_pending = [&] {
+    for (; !pending.empty(); pending.pop()) {
+      const msg::NavRaw& r = *pending.front();
       ++samples;
       const model::Vector3 ned = frame.to_ned({r.latitude_deg(), r.longitude_deg(), 0.0});
       const double psi = core::ssa(r.heading_rad());
@@ -73,6 +72,23 @@ int run(const adapter::ServiceOptions& options) {
       s.origin_longitude_deg(config.stack.origin.longitude_deg);
       state_writer.publish(s);
     }
+    return false;
+  };
+  auto raw_options = service.control_reader_options<msg::NavRaw>();
+  raw_options.on_sample = service.on_arrival<msg::NavRaw>(
+      [&](const msg::NavRaw& r) { pending.push(r, std::chrono::steady_clock::now()); },
+      ingest_pending);
+  dds::Subscriber<msg::NavRaw> raw(service.participant(), dds::topics::kNavRaw, raw_options);
+  service.log("ready: origin " + std::to_string(config.stack.origin.latitude_deg) + ", " +
+              std::to_string(config.stack.origin.longitude_deg));
+  service.publish_health();
+
+  while (!service.stop().requested()) {
+    service.hold_if_trapped();
+    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
+    const auto computing = service.compute_lock();
+    raw.check_startup_timeout();  // readers that compute on arrival are not polled
+    ingest_pending();
     const bool stale = raw.stale();
     service.set_health(
         stale ? msg::HEALTH_DEGRADED : (samples ? msg::HEALTH_OK : msg::HEALTH_STARTING),
@@ -81,6 +97,7 @@ int run(const adapter::ServiceOptions& options) {
     service.set_counter("jumps_rejected", rejected_jumps);
     service.set_counter("jump_reinits", reinits);
     service.set_counter("no_fix_samples", no_fix);
+    service.set_counter("nav_dropped", pending.dropped());
     service.tick();
   }
   service.log("stopped after " + std::to_string(samples) + " samples");
