@@ -231,6 +231,13 @@ bool Service::computes_on_arrival() const {
   return !options_.sync && !(options_.fault_injection && g_compute_trapped.load());
 }
 
+std::unique_lock<std::mutex> Service::next_pass(bool inputs_waiting,
+                                                std::chrono::milliseconds idle) {
+  hold_if_trapped();
+  participant_->wait_for_data(inputs_waiting ? std::chrono::milliseconds(2) : idle, &stop_);
+  return compute_lock();
+}
+
 void Service::set_health(msg::HealthLevel level, const std::string& text) {
   std::lock_guard<std::mutex> lock(health_mutex_);
   level_ = level;

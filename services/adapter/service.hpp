@@ -131,6 +131,11 @@ class Service {
   /// False in sync mode and while the fault-injection trap holds the main loop (then the
   /// handlers only store, and the main loop, once released, computes what is left).
   bool computes_on_arrival() const;
+  /// The top of each pass of a main loop: the fault-injection hold, a wait for work (within
+  /// 2 ms when inputs wait for their partner, which may time out; else within `idle`), then
+  /// compute_lock() for the pass.
+  std::unique_lock<std::mutex> next_pass(
+      bool inputs_waiting, std::chrono::milliseconds idle = std::chrono::milliseconds(50));
   /// A Subscriber::Options::on_sample handler: under compute_lock(), store(sample), then, if
   /// computes_on_arrival(), compute(), which returns whether inputs are still waiting (for
   /// their partner or a timeout). The main loop is woken when it has work: always in sync

@@ -83,9 +83,7 @@ int run(const adapter::ServiceOptions& options) {
   service.publish_health();
 
   while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(50), &service.stop());
-    const auto computing = service.compute_lock();
+    const auto computing = service.next_pass(false);
     nav.check_startup_timeout();  // readers that compute on arrival are not polled
     estimate_pending();
     const bool stale = nav.stale();

@@ -75,10 +75,7 @@ int run(const adapter::ServiceOptions& options) {
 
   bool waiting = false;
   while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(waiting ? 2 : 50),
-                                        &service.stop());
-    const auto computing = service.compute_lock();
+    const auto computing = service.next_pass(waiting);
     references.check_startup_timeout();  // readers that compute on arrival are not polled
     nav.check_startup_timeout();
     waiting = control_pending();

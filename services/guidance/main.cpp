@@ -216,10 +216,7 @@ int run(const adapter::ServiceOptions& options) {
 
   bool waiting = false;
   while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(waiting ? 2 : 50),
-                                        &service.stop());
-    const auto computing = service.compute_lock();
+    const auto computing = service.next_pass(waiting);
     nav.check_startup_timeout();  // readers that compute on arrival are not polled
     auv.check_startup_timeout();
     waiting = step_pending();

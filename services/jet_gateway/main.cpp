@@ -151,9 +151,7 @@ int run(const adapter::ServiceOptions& options) {
   service.log("TRIPPED: " + trip_reason + " (zero demand)");
 
   while (!service.stop().requested()) {
-    service.hold_if_trapped();
-    service.participant().wait_for_data(std::chrono::milliseconds(10), &service.stop());
-    const auto computing = service.compute_lock();
+    const auto computing = service.next_pass(false, std::chrono::milliseconds(10));
     demands.check_startup_timeout();  // readers that compute on arrival are not polled
     forward();
     service.tick();
