@@ -235,7 +235,9 @@ std::unique_lock<std::mutex> Service::next_pass(bool inputs_waiting,
                                                 std::chrono::milliseconds idle) {
   hold_if_trapped();
   participant_->wait_for_data(inputs_waiting ? std::chrono::milliseconds(2) : idle, &stop_);
-  return compute_lock();
+  std::unique_lock<std::mutex> lock = compute_lock();
+  for (const auto& poll : sync_pollers_) poll();
+  return lock;
 }
 
 void Service::set_health(msg::HealthLevel level, const std::string& text) {

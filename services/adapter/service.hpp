@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "adapter/stack_config.hpp"
 #include "adapter/systemd_notify.hpp"
@@ -112,7 +113,7 @@ class Service {
 
   /// Fault-injection hook (the "heartbeat trap" of the fault tests): when fault injection is
   /// enabled and SIGUSR1 has arrived, blocks the calling thread - the service's main loop -
-  /// until SIGUSR2 (or a stop), and meanwhile the on_arrival() handlers compute nothing. The
+  /// until SIGUSR2 (or a stop), and meanwhile the subscribe() handlers compute nothing. The
   /// DDS threads keep running, so the service's writers stay alive for DDS liveliness while
   /// it publishes nothing. Call it at the top of the main loop and wherever that loop waits.
   /// No effect when disabled.
@@ -120,8 +121,8 @@ class Service {
 
   /// Computing on arrival. Outside sync mode a service computes on the DDS listener thread
   /// that delivers the input completing a tick, so each hop of the control chain costs one
-  /// thread wake, not two (the listener's, then the compute loop's). Handlers made by
-  /// on_arrival() and the service's main loop take turns under compute_lock(): the main loop
+  /// thread wake, not two (the listener's, then the compute loop's). The handlers of
+  /// subscribe() readers and the service's main loop take turns under compute_lock(): the main loop
   /// takes it once per pass, so a computation that hangs holds up tick() too, and with it the
   /// systemd watchdog pings. In sync mode the main loop does all computing: its waits for
   /// acknowledgements and plans would block the listener thread that delivers them.
@@ -133,17 +134,31 @@ class Service {
   bool computes_on_arrival() const;
   /// The top of each pass of a main loop: the fault-injection hold, a wait for work (within
   /// 2 ms when inputs wait for their partner, which may time out; else within `idle`), then
-  /// compute_lock() for the pass.
+  /// compute_lock() for the pass and, in sync mode, the samples of the subscribe() readers
+  /// taken into their store functions.
   std::unique_lock<std::mutex> next_pass(
       bool inputs_waiting, std::chrono::milliseconds idle = std::chrono::milliseconds(50));
-  /// A Subscriber::Options::on_sample handler: under compute_lock(), store(sample), then, if
-  /// computes_on_arrival(), compute(), which returns whether inputs are still waiting (for
-  /// their partner or a timeout). The main loop is woken when it has work: always in sync
-  /// mode, else when something is left waiting.
+  /// A reader whose samples go to `store` and then to `compute` (which returns whether inputs
+  /// are still waiting, for their partner or a timeout), both called under compute_lock().
+  /// Outside sync mode on the DDS listener thread as each sample arrives (compute() only if
+  /// computes_on_arrival()); the main loop is woken when something is left waiting. In sync
+  /// mode the reader is polled as before: next_pass() takes its samples into `store`, and the
+  /// main loop computes. The reader must not outlive the service (declare it after).
   template <class T>
-  std::function<void(const T&)> on_arrival(std::function<void(const T&)> store,
-                                           std::function<bool()> compute) {
-    return [this, store = std::move(store), compute = std::move(compute)](const T& sample) {
+  std::unique_ptr<dds::Subscriber<T>> subscribe(const dds::TopicSpec<T>& topic,
+                                                typename dds::Subscriber<T>::Options options,
+                                                typename dds::Subscriber<T>::SampleCallback store,
+                                                std::function<bool()> compute) {
+    if (options_.sync) {
+      auto reader = std::make_unique<dds::Subscriber<T>>(*participant_, topic, std::move(options));
+      dds::Subscriber<T>* polled = reader.get();
+      sync_pollers_.push_back([polled, store = std::move(store)] {
+        for (const T& sample : polled->take_all()) store(sample);
+      });
+      return reader;
+    }
+    options.on_sample = [this, store = std::move(store),
+                         compute = std::move(compute)](const T& sample) {
       bool main_loop_has_work = true;
       {
         std::lock_guard<std::mutex> lock(compute_mutex_);
@@ -152,6 +167,7 @@ class Service {
       }
       if (main_loop_has_work) participant_->notify_data();
     };
+    return std::make_unique<dds::Subscriber<T>>(*participant_, topic, std::move(options));
   }
 
   /// Health state and counters; published by tick() at health_period_s (wall time).
@@ -193,7 +209,8 @@ class Service {
   std::atomic<std::uint64_t> rejected_{0};
   std::array<std::atomic<std::uint64_t>, dds::kRejectKinds> rejected_by_{};
   std::mutex log_mutex_;
-  std::mutex compute_mutex_;  // see compute_lock()
+  std::mutex compute_mutex_;                         // see compute_lock()
+  std::vector<std::function<void()>> sync_pollers_;  // subscribe() readers in sync mode
 };
 
 /// Blocks (polling `take`) until `ready()` holds, `timeout` passes or a stop is requested.

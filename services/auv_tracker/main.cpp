@@ -1,7 +1,7 @@
 // usv-auv-tracker: the AUV's fixes (sim/auv_fix: slower than the nav rate, irregular, may drop
 // out) to a tracked AUV state (auv/state) at the nav rate: one per nav/state sample, predicted
 // to its stamp, with the age of the newest fix and the pose-change flag of section 6.3, made
-// as the nav/state arrives (on the DDS listener thread, Service::on_arrival).
+// as the nav/state arrives (on the DDS listener thread, Service::subscribe).
 #include <string>
 
 #include "adapter/convert.hpp"
@@ -53,7 +53,7 @@ int run(const adapter::ServiceOptions& options) {
     ++fix_count;
   };
   adapter::TriggerQueue<msg::NavState> pending;
-  // One auv/state per nav/state, as it arrives (Service::on_arrival), or from the main loop in
+  // One auv/state per nav/state, as it arrives (Service::subscribe), or from the main loop in
   // sync mode.
   auto estimate_pending = [&] {
     for (; !pending.empty(); pending.pop()) {
@@ -71,22 +71,21 @@ int run(const adapter::ServiceOptions& options) {
     }
     return false;
   };
-  auto fix_options = service.event_reader_options<msg::AuvFix>();
-  fix_options.on_sample = service.on_arrival<msg::AuvFix>(apply_fix, estimate_pending);
-  dds::Subscriber<msg::AuvFix> fixes(service.participant(), dds::topics::kAuvFix, fix_options);
-  auto nav_options = service.control_reader_options<msg::NavState>();
-  nav_options.on_sample = service.on_arrival<msg::NavState>(
+  const auto fixes =
+      service.subscribe(dds::topics::kAuvFix, service.event_reader_options<msg::AuvFix>(),
+                        apply_fix, estimate_pending);
+  const auto nav = service.subscribe(
+      dds::topics::kNavState, service.control_reader_options<msg::NavState>(),
       [&](const msg::NavState& n) { pending.push(n, std::chrono::steady_clock::now()); },
       estimate_pending);
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
   service.log("ready");
   service.publish_health();
 
   while (!service.stop().requested()) {
     const auto computing = service.next_pass(false);
-    nav.check_startup_timeout();  // readers that compute on arrival are not polled
+    nav->check_startup_timeout();  // readers that compute on arrival are not polled
     estimate_pending();
-    const bool stale = nav.stale();
+    const bool stale = nav->stale();
     service.set_health(stale || !was_valid
                            ? (published ? msg::HEALTH_DEGRADED : msg::HEALTH_STARTING)
                            : msg::HEALTH_OK,

@@ -1,5 +1,5 @@
 // usv-controller: heading and surge control over DDS. On each guidance/reference sample k it
-// pairs nav/state k (computing as the second of the two arrives, Service::on_arrival), runs
+// pairs nav/state k (computing as the second of the two arrives, Service::subscribe), runs
 // control::Controller::step() once (predictor eq. 3.1, the law of the phase, allocation eq. 2.5
 // within the phase's bounds) and publishes control/thrust_demand stamped with the reference's time.
 #include <string>
@@ -30,7 +30,7 @@ int run(const adapter::ServiceOptions& options) {
   std::uint64_t demands = 0, bad_references = 0, unpaired = 0;
   // A reference is computed on once nav/state of its stamp is in, or, after the input wait,
   // with the newest one before it. Called under the service's compute lock, as the input
-  // that completes the pair arrives (Service::on_arrival) and from the main loop (timeouts,
+  // that completes the pair arrives (Service::subscribe) and from the main loop (timeouts,
   // sync mode). Returns whether a reference is still waiting.
   auto control_pending = [&] {
     const auto now = std::chrono::steady_clock::now();
@@ -51,8 +51,8 @@ int run(const adapter::ServiceOptions& options) {
     }
     return false;
   };
-  auto reference_options = service.control_reader_options<msg::GuidanceReference>();
-  reference_options.on_sample = service.on_arrival<msg::GuidanceReference>(
+  const auto references = service.subscribe(
+      dds::topics::kGuidanceReference, service.control_reader_options<msg::GuidanceReference>(),
       [&](const msg::GuidanceReference& m) {
         control::Reference reference;
         const std::string problem = adapter::from_msg(m, reference);
@@ -64,22 +64,19 @@ int run(const adapter::ServiceOptions& options) {
         pending.push({reference, m.stamp_ns(), m.seq()}, std::chrono::steady_clock::now());
       },
       control_pending);
-  dds::Subscriber<msg::GuidanceReference> references(
-      service.participant(), dds::topics::kGuidanceReference, reference_options);
-  auto nav_options = service.control_reader_options<msg::NavState>();
-  nav_options.on_sample = service.on_arrival<msg::NavState>(
+  const auto nav = service.subscribe(
+      dds::topics::kNavState, service.control_reader_options<msg::NavState>(),
       [&](const msg::NavState& n) { nav_history.add(n); }, control_pending);
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
   service.log("ready: preset " + (options.preset.empty() ? sp.preset : options.preset));
   service.publish_health();
 
   bool waiting = false;
   while (!service.stop().requested()) {
     const auto computing = service.next_pass(waiting);
-    references.check_startup_timeout();  // readers that compute on arrival are not polled
-    nav.check_startup_timeout();
+    references->check_startup_timeout();  // readers that compute on arrival are not polled
+    nav->check_startup_timeout();
     waiting = control_pending();
-    const bool stale = references.stale() || nav.stale();
+    const bool stale = references->stale() || nav->stale();
     service.set_health(
         stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
         stale ? "input stale: no demand out (the gateway goes to zero)" : "controlling");

@@ -1,7 +1,7 @@
 // usv-guidance: guidance and the mission state machine (figure 4.1, section 6.3) over DDS.
 // On each nav/state sample k it pairs auv/state k, takes the newest stinger/state and plan,
 // runs mission::GuidanceMission::step() once (as the second of nav/state k and auv/state k
-// arrives, Service::on_arrival), and publishes the controller's reference
+// arrives, Service::subscribe), and publishes the controller's reference
 // (guidance/reference), the Stinger command on a change (stinger/command) and the mission
 // state on every phase change, on every plan request and at 1 Hz (mission/state).
 // Plans are requested as in the lockstep runner: on entering TRANSIT, and, with the OMPL
@@ -91,7 +91,7 @@ int run(const adapter::ServiceOptions& options) {
 
   // One step per nav/state, once auv/state of its stamp is in (or, after the input wait, with
   // the newest one before it). Called under the service's compute lock, as the input that
-  // completes a tick arrives (Service::on_arrival) and from the main loop (timeouts, sync
+  // completes a tick arrives (Service::subscribe) and from the main loop (timeouts, sync
   // mode). Returns whether a nav/state is still waiting.
   auto step_pending = [&] {
     apply_plans();
@@ -188,43 +188,37 @@ int run(const adapter::ServiceOptions& options) {
     }
     return false;
   };
-  auto nav_options = service.control_reader_options<msg::NavState>();
-  nav_options.on_sample = service.on_arrival<msg::NavState>(
+  const auto nav = service.subscribe(
+      dds::topics::kNavState, service.control_reader_options<msg::NavState>(),
       [&](const msg::NavState& n) { pending.push(n, std::chrono::steady_clock::now()); },
       step_pending);
-  dds::Subscriber<msg::NavState> nav(service.participant(), dds::topics::kNavState, nav_options);
-  auto auv_options = service.control_reader_options<msg::AuvState>();
-  auv_options.on_sample = service.on_arrival<msg::AuvState>(
+  const auto auv = service.subscribe(
+      dds::topics::kAuvState, service.control_reader_options<msg::AuvState>(),
       [&](const msg::AuvState& a) { auv_history.add(a); }, step_pending);
-  dds::Subscriber<msg::AuvState> auv(service.participant(), dds::topics::kAuvState, auv_options);
-  auto stinger_options = service.event_reader_options<msg::StingerState>();
-  stinger_options.on_sample = service.on_arrival<msg::StingerState>(
+  const auto stinger = service.subscribe(
+      dds::topics::kStingerState, service.event_reader_options<msg::StingerState>(),
       [&](const msg::StingerState& state) {
         stinger_fraction = state.submerged_fraction();
         stinger_received = true;
       },
       step_pending);
-  dds::Subscriber<msg::StingerState> stinger(service.participant(), dds::topics::kStingerState,
-                                             stinger_options);
-  auto plan_options = service.event_reader_options<msg::PlannedPath>();
-  plan_options.on_sample = service.on_arrival<msg::PlannedPath>(
+  const auto plans = service.subscribe(
+      dds::topics::kPlanPath, service.event_reader_options<msg::PlannedPath>(),
       [&](const msg::PlannedPath& p) { plan_inbox.push_back(p); }, step_pending);
-  dds::Subscriber<msg::PlannedPath> plans(service.participant(), dds::topics::kPlanPath,
-                                          plan_options);
   service.log("ready");
   service.publish_health();
 
   bool waiting = false;
   while (!service.stop().requested()) {
     const auto computing = service.next_pass(waiting);
-    nav.check_startup_timeout();  // readers that compute on arrival are not polled
-    auv.check_startup_timeout();
+    nav->check_startup_timeout();  // readers that compute on arrival are not polled
+    auv->check_startup_timeout();
     waiting = step_pending();
     if (!stinger_known) {
       service.tick();
       continue;
     }
-    const bool stale = nav.stale();
+    const bool stale = nav->stale();
     service.set_health(stale ? msg::HEALTH_DEGRADED : msg::HEALTH_OK,
                        std::string(mission::phase_name(mission.phase())) +
                            (stale ? ": nav/state stale, no reference out" : ""));

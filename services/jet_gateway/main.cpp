@@ -46,7 +46,7 @@ int run(const adapter::ServiceOptions& options) {
 
   // Sends the fresh demands on, or, when a tick went by without one (or the held one has gone
   // stale), the watchdog output. Called under the service's compute lock, as a demand arrives
-  // (Service::on_arrival) and from the main loop every 10 ms.
+  // (Service::subscribe) and from the main loop every 10 ms.
   auto forward = [&] {
     if (stopped) return false;
     std::vector<msg::ThrustDemand> fresh;
@@ -122,28 +122,23 @@ int run(const adapter::ServiceOptions& options) {
   };
   auto reference_options = service.control_reader_options<msg::GuidanceReference>();
   reference_options.startup_timeout = std::chrono::nanoseconds(0);
-  reference_options.on_sample = service.on_arrival<msg::GuidanceReference>(
+  const auto references = service.subscribe(
+      dds::topics::kGuidanceReference, reference_options,
       [&](const msg::GuidanceReference& r) {
         reference_bounds[r.stamp_ns()] = r.bounds();
         while (reference_bounds.size() > 64) reference_bounds.erase(reference_bounds.begin());
       },
       [] { return false; });
-  dds::Subscriber<msg::GuidanceReference> references(
-      service.participant(), dds::topics::kGuidanceReference, reference_options);
-  auto mission_options = service.event_reader_options<msg::MissionState>();
-  mission_options.on_sample = service.on_arrival<msg::MissionState>(
+  const auto mission = service.subscribe(
+      dds::topics::kMissionState, service.event_reader_options<msg::MissionState>(),
       [&](const msg::MissionState& m) { mission_bounds = m.bounds(); }, [] { return false; });
-  dds::Subscriber<msg::MissionState> mission(service.participant(), dds::topics::kMissionState,
-                                             mission_options);
-  auto demand_options = service.control_reader_options<msg::ThrustDemand>();
-  demand_options.on_sample = service.on_arrival<msg::ThrustDemand>(
+  const auto demands = service.subscribe(
+      dds::topics::kControlThrustDemand, service.control_reader_options<msg::ThrustDemand>(),
       [&](const msg::ThrustDemand& d) { arrived.push(d, std::chrono::steady_clock::now()); },
       forward);
-  dds::Subscriber<msg::ThrustDemand> demands(service.participant(),
-                                             dds::topics::kControlThrustDemand, demand_options);
   {
     const auto computing = service.compute_lock();
-    demand_reader = &demands;
+    demand_reader = demands.get();
   }
   service.log("ready: stale after " + std::to_string(config.stack.gateway.stale_after_s) +
               " s of the stack clock or a missed deadline");
@@ -152,7 +147,7 @@ int run(const adapter::ServiceOptions& options) {
 
   while (!service.stop().requested()) {
     const auto computing = service.next_pass(false, std::chrono::milliseconds(10));
-    demands.check_startup_timeout();  // readers that compute on arrival are not polled
+    demands->check_startup_timeout();  // readers that compute on arrival are not polled
     forward();
     service.tick();
   }

@@ -2,7 +2,7 @@
 // velocities) to the stack's navigation state (nav/state) in the local NED frame with the
 // origin at the AUV nose, position jumps rejected (section 5.1.4), sway and yaw rate
 // low-pass filtered (section 3.3.4). One nav/state per sim/nav_raw sample, made as the
-// sample arrives (on the DDS listener thread, Service::on_arrival): it triggers the control
+// sample arrives (on the DDS listener thread, Service::subscribe): it triggers the control
 // chain.
 #include <cmath>
 #include <string>
@@ -30,7 +30,7 @@ int run(const adapter::ServiceOptions& options) {
   std::uint64_t samples = 0, rejected_jumps = 0, reinits = 0, no_fix = 0;
   double last_north = 0.0, last_east = 0.0;
   adapter::TriggerQueue<msg::NavRaw> pending;
-  // One nav/state per sample, as it arrives (Service::on_arrival), or from the main loop in
+  // One nav/state per sample, as it arrives (Service::subscribe), or from the main loop in
   // sync mode. Called under the service's compute lock.
   auto ingest_pending = [&] {
     for (; !pending.empty(); pending.pop()) {
@@ -74,20 +74,19 @@ int run(const adapter::ServiceOptions& options) {
     }
     return false;
   };
-  auto raw_options = service.control_reader_options<msg::NavRaw>();
-  raw_options.on_sample = service.on_arrival<msg::NavRaw>(
+  const auto raw = service.subscribe(
+      dds::topics::kNavRaw, service.control_reader_options<msg::NavRaw>(),
       [&](const msg::NavRaw& r) { pending.push(r, std::chrono::steady_clock::now()); },
       ingest_pending);
-  dds::Subscriber<msg::NavRaw> raw(service.participant(), dds::topics::kNavRaw, raw_options);
   service.log("ready: origin " + std::to_string(config.stack.origin.latitude_deg) + ", " +
               std::to_string(config.stack.origin.longitude_deg));
   service.publish_health();
 
   while (!service.stop().requested()) {
     const auto computing = service.next_pass(false);
-    raw.check_startup_timeout();  // readers that compute on arrival are not polled
+    raw->check_startup_timeout();  // readers that compute on arrival are not polled
     ingest_pending();
-    const bool stale = raw.stale();
+    const bool stale = raw->stale();
     service.set_health(
         stale ? msg::HEALTH_DEGRADED : (samples ? msg::HEALTH_OK : msg::HEALTH_STARTING),
         stale ? "sim/nav_raw stale: no nav/state out" : "ingesting");
