@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/statistics.hpp"
 #include "lockstep/json.hpp"
 
 namespace usv::lockstep {
@@ -36,15 +37,8 @@ Distribution distribution(std::vector<double> values) {
   d.count = static_cast<int>(values.size());
   if (values.empty()) return d;
   std::sort(values.begin(), values.end());
-  auto quantile = [&](double q) {
-    // Linear interpolation between order statistics.
-    const double position = q * (values.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(position));
-    const std::size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (position - lo) * (values[hi] - values[lo]);
-  };
-  d.median = quantile(0.5);
-  d.p95 = quantile(0.95);
+  d.median = core::quantile_of_sorted(values, 0.5);
+  d.p95 = core::quantile_of_sorted(values, 0.95);
   d.max = values.back();
   double sum = 0.0;
   for (double v : values) sum += v;

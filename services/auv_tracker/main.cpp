@@ -5,8 +5,8 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
+#include "core/input_pairing.hpp"
 #include "geodesy/geodesy.hpp"
 #include "ingest/pose_change.hpp"
 #include "ingest/position_gate.hpp"
@@ -52,7 +52,7 @@ int run(const adapter::ServiceOptions& options) {
     tracker.fix(f.stamp_ns(), core::Pose2D{ned.x(), ned.y(), last_heading});
     ++fix_count;
   };
-  adapter::TriggerQueue<msg::NavState> pending;
+  core::TriggerQueue<msg::NavState> pending;
   // One auv/state per nav/state, as it arrives (Service::subscribe), or from the main loop in
   // sync mode.
   auto estimate_pending = [&] {

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "control/controller.hpp"
+#include "core/input_pairing.hpp"
 
 namespace usv {
 namespace {
@@ -20,13 +20,13 @@ int run(const adapter::ServiceOptions& options) {
 
   dds::Publisher<msg::ThrustDemand> demand_writer(service.participant(),
                                                   dds::topics::kControlThrustDemand);
-  adapter::StampedHistory<msg::NavState> nav_history;
+  core::StampedHistory<msg::NavState> nav_history;
   struct AcceptedReference {
     control::Reference reference;
     core::TimeNs stamp_ns;
     std::uint64_t seq;
   };
-  adapter::TriggerQueue<AcceptedReference> pending;
+  core::TriggerQueue<AcceptedReference> pending;
   std::uint64_t demands = 0, bad_references = 0, unpaired = 0;
   // A reference is computed on once nav/state of its stamp is in, or, after the input wait,
   // with the newest one before it. Called under the service's compute lock, as the input

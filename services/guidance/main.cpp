@@ -11,8 +11,8 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
+#include "core/input_pairing.hpp"
 #include "mission/guidance_mission.hpp"
 #include "planner/replan.hpp"
 
@@ -32,8 +32,8 @@ int run(const adapter::ServiceOptions& options) {
                                                      service.sync() ? "event_writer_sync" : "");
   dds::Publisher<msg::GuidanceReference> reference_writer(service.participant(),
                                                           dds::topics::kGuidanceReference);
-  adapter::StampedHistory<msg::AuvState> auv_history;
-  adapter::TriggerQueue<msg::NavState> pending;
+  core::StampedHistory<msg::AuvState> auv_history;
+  core::TriggerQueue<msg::NavState> pending;
   std::vector<msg::PlannedPath> plan_inbox;
 
   double stinger_fraction = 0.0;

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "control/gateway.hpp"
+#include "core/input_pairing.hpp"
 
 namespace usv {
 namespace {
@@ -37,7 +37,7 @@ int run(const adapter::ServiceOptions& options) {
   core::TimeNs newest_stamp = 0, last_publish_stamp = -1;
   auto last_publish_wall = std::chrono::steady_clock::now();
   const auto wall_period = std::chrono::milliseconds(100);
-  adapter::TriggerQueue<msg::ThrustDemand> arrived;                   // demands not yet forwarded
+  core::TriggerQueue<msg::ThrustDemand> arrived;                      // demands not yet forwarded
   const dds::Subscriber<msg::ThrustDemand>* demand_reader = nullptr;  // set once it exists
   dds::Publisher<msg::ThrustDemand> jet_writer(service.participant(),
                                                dds::topics::kJetThrustDemand);

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
 #include "control/nav_filter.hpp"
 #include "core/angles.hpp"
+#include "core/input_pairing.hpp"
 #include "geodesy/geodesy.hpp"
 #include "ingest/position_gate.hpp"
 
@@ -29,7 +29,7 @@ int run(const adapter::ServiceOptions& options) {
 
   std::uint64_t samples = 0, rejected_jumps = 0, reinits = 0, no_fix = 0;
   double last_north = 0.0, last_east = 0.0;
-  adapter::TriggerQueue<msg::NavRaw> pending;
+  core::TriggerQueue<msg::NavRaw> pending;
   // One nav/state per sample, as it arrives (Service::subscribe), or from the main loop in
   // sync mode. Called under the service's compute lock.
   auto ingest_pending = [&] {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "adapter/convert.hpp"
-#include "adapter/history.hpp"
 #include "adapter/service.hpp"
+#include "core/input_pairing.hpp"
 #include "lockstep/initial.hpp"
 
 namespace usv {
@@ -27,8 +27,8 @@ int run(const adapter::ServiceOptions& options) {
   dds::Subscriber<msg::AuvState> auv(service.participant(), dds::topics::kAuvState,
                                      service.control_reader_options<msg::AuvState>());
   dds::Publisher<msg::PlannedPath> path_writer(service.participant(), dds::topics::kPlanPath);
-  adapter::StampedHistory<msg::NavState> nav_history;
-  adapter::StampedHistory<msg::AuvState> auv_history;
+  core::StampedHistory<msg::NavState> nav_history;
+  core::StampedHistory<msg::AuvState> auv_history;
   service.log(!sp.zone_waypoints ? "ready: initial-phase waypoints off in the scenario (no plans)"
               : config.setup.planner ? "ready: OMPL planner, figure 4.2 zones as fallback"
                                      : "ready: figure 4.2 zone waypoints");

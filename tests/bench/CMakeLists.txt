@@ -40,6 +40,9 @@ target_link_libraries(bench_chain_latency PRIVATE usv_adapter usv_sim usv_geodes
                                                   usv_warnings)
 target_compile_definitions(bench_chain_latency PRIVATE USV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(bench_chain_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
+# The machine's floor under that latency: the same number of cross-process wake-ups, no DDS.
+add_executable(bench_wake_floor bench_wake_floor.cpp)
+target_link_libraries(bench_wake_floor PRIVATE usv_core usv_cli Threads::Threads usv_warnings)
 set(USV_BENCH_SERVICES usv-nav-ingest usv-auv-tracker usv-planner usv-guidance usv-controller
                        usv-jet-gateway usv-simulator usv-recorder usv-stack usv-campaign)
 
@@ -47,7 +50,8 @@ set(USV_BENCH_SERVICES usv-nav-ingest usv-auv-tracker usv-planner usv-guidance u
 # bench-table`. It builds what it runs; it uses stress-ng for the loaded figures.
 add_custom_target(bench-table
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_table.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-  DEPENDS bench_simulator bench_lockstep bench_chain_latency bench_planner bench_simgap
+  DEPENDS bench_simulator bench_lockstep bench_chain_latency bench_wake_floor bench_planner
+          bench_simgap
           bench_recorder
           ${USV_BENCH_SERVICES}
   USES_TERMINAL VERBATIM)

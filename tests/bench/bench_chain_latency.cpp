@@ -42,6 +42,7 @@
 #include "adapter/convert.hpp"
 #include "adapter/stack_config.hpp"
 #include "cli/args.hpp"
+#include "core/statistics.hpp"
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
 #include "dds/stop_signal.hpp"
@@ -81,14 +82,6 @@ pid_t spawn(const std::vector<std::string>& argv) {
     _exit(127);
   }
   return pid;
-}
-
-double percentile(std::vector<double> sorted, double q) {
-  if (sorted.empty()) return 0.0;
-  const double position = q * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(position));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (position - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
 int run(const ProbeOptions& o) {
@@ -347,7 +340,8 @@ int run(const ProbeOptions& o) {
         std::sort(ms.begin(), ms.end());
         char text[160];
         std::snprintf(text, sizeof(text), "  %-22s p50 %.3f  p99 %.3f ms (%zu samples)\n",
-                      name.c_str(), percentile(ms, 0.50), percentile(ms, 0.99), ms.size());
+                      name.c_str(), core::quantile_of_sorted(ms, 0.50),
+                      core::quantile_of_sorted(ms, 0.99), ms.size());
         stage_line += text;
       };
       for (std::size_t i = 0; i < stage_names.size(); ++i)
@@ -376,8 +370,9 @@ int run(const ProbeOptions& o) {
     std::printf(
         "loops_measured=%zu unanswered=%d p50_ms=%.3f p99_ms=%.3f p999_ms=%.3f "
         "max_ms=%.3f over_100ms=%.0f deadline_misses=%llu gateway_trips=%llu\n",
-        latency_ms.size(), unanswered, percentile(latency_ms, 0.50), percentile(latency_ms, 0.99),
-        percentile(latency_ms, 0.999), latency_ms.empty() ? 0.0 : latency_ms.back(), over_period,
+        latency_ms.size(), unanswered, core::quantile_of_sorted(latency_ms, 0.50),
+        core::quantile_of_sorted(latency_ms, 0.99), core::quantile_of_sorted(latency_ms, 0.999),
+        latency_ms.empty() ? 0.0 : latency_ms.back(), over_period,
         static_cast<unsigned long long>(misses), static_cast<unsigned long long>(trips));
     std::printf("deadline misses by service:%s\n", per_service.c_str());
     if (o.stages) {

@@ -11,6 +11,7 @@
 
 #include "core/angles.hpp"
 #include "core/random.hpp"
+#include "core/statistics.hpp"
 #include "model/vessel_model.hpp"
 #include "planner/dubins.hpp"
 #include "planner/geometry.hpp"
@@ -38,18 +39,11 @@ std::vector<Pose2D> grid_starts(const AuvFrame& frame) {
   return starts;
 }
 
-double percentile(std::vector<double> values, double fraction) {
-  std::sort(values.begin(), values.end());
-  const std::size_t index = static_cast<std::size_t>(
-      std::min<double>(values.size() - 1, std::ceil(fraction * values.size()) - 1));
-  return values[index];
-}
-
 void report_percentiles(benchmark::State& state, const std::string& prefix,
                         const std::vector<double>& times_ms) {
-  state.counters[prefix + "p50_ms"] = percentile(times_ms, 0.50);
-  state.counters[prefix + "p90_ms"] = percentile(times_ms, 0.90);
-  state.counters[prefix + "p99_ms"] = percentile(times_ms, 0.99);
+  state.counters[prefix + "p50_ms"] = usv::core::quantile(times_ms, 0.50);
+  state.counters[prefix + "p90_ms"] = usv::core::quantile(times_ms, 0.90);
+  state.counters[prefix + "p99_ms"] = usv::core::quantile(times_ms, 0.99);
   state.counters[prefix + "max_ms"] = *std::max_element(times_ms.begin(), times_ms.end());
 }
 

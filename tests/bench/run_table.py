@@ -7,9 +7,10 @@
 Figures: simulator physics steps per second (bench_simulator); lockstep missions per second
 of the normal scenario with --jobs 1 and 2 (bench_lockstep); sensor-to-actuator latency through
 the real processes over DDS, idle and with a CPU hog on every core (bench_chain_latency,
-stress-ng); the largest time-warp factor of the full DDS stack (usv-stack) with zero deadline
-misses and gateway trips, with its outcomes checked against the lockstep runs of the same
-seeds (usv-campaign); planner p99 (bench_planner); recorder messages per second (bench_recorder,
+stress-ng), beside the machine's floor for the same wake-ups without DDS (bench_wake_floor);
+the largest time-warp factor of the full DDS stack (usv-stack) with zero deadline misses and
+gateway trips, with its outcomes checked against the lockstep runs of the same seeds
+(usv-campaign); planner p99 (bench_planner); recorder messages per second (bench_recorder,
 when the build has it); sim-gap seconds for a 900 s log (bench_simgap).
 """
 import argparse
@@ -91,6 +92,21 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, tra
                          f"one" + ("" if stalls.group(4) == "1" else " (probe not real-time)")
                          if stalls else "")
     return figures
+
+
+def wake_floor(bin_dir, loops, rate, rt_priority=0):
+    """bench_wake_floor: the chain's six cross-process wake-ups with no DDS and no work."""
+    command = [os.path.join(bin_dir, "bench_wake_floor"), "--loops", str(loops), "--rate",
+               str(rate)]
+    if rt_priority:
+        command += ["--rt-priority", str(rt_priority)]
+    out = subprocess.run(command, capture_output=True, text=True).stdout
+    match = re.search(r"loops_measured=(\S+) lost=(\S+) p50_ms=(\S+) p99_ms=(\S+) "
+                      r"p999_ms=(\S+) max_ms=(\S+)", out)
+    if not match:
+        raise RuntimeError("bench_wake_floor printed no figures:\n" + out)
+    return dict(zip(["loops", "lost", "p50", "p99", "p999", "max"],
+                    (float(v) for v in match.groups())))
 
 
 def stack_run(bin_dir, source, warp, seed, folder, rt_priority):
@@ -215,11 +231,13 @@ def main():
             # The systemd units' transport (loopback UDP only; deploy/systemd says why).
             idle_udp = chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
                                      transport="udp")
+            floor_idle = wake_floor(bin_dir, args.loops, args.rate, rt)
             with CpuHog():
                 say(f"latency with a CPU hog on every core: {load()}")
                 hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
                 hog_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt)
                           if rt else None)
+                floor_hog = wake_floor(bin_dir, args.loops, args.rate, rt)
             cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
                      (f"no hog, SCHED_FIFO {rt}, UDP only", idle_udp, 1.0),
                      ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
@@ -229,6 +247,14 @@ def main():
                     f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
                     f"{lat['unanswered']:.0f} unanswered{lat['stalls']}", f"p99 <= {limit:g} ms",
                     lat["p99"] <= limit)
+
+            # The machine's share: the same six wake-ups with no DDS and no work. No target:
+            # the chain cannot be faster than this on the machine, whatever the software does.
+            for label, floor in (("no hog", floor_idle), ("CPU hog", floor_hog)):
+                row(f"machine floor: 6 cross-process wake-ups, no DDS, {label}"
+                    f"{f', SCHED_FIFO {rt}' if rt else ''} ({floor['loops']:.0f} loops)",
+                    f"p50 {floor['p50']:.3f} / p99 {floor['p99']:.3f} / p99.9 "
+                    f"{floor['p999']:.3f} / max {floor['max']:.2f} ms")
 
             # Where the time goes: when each intermediate topic reaches the probe (its extra readers
             # cost the writers a delivery each, so this run is not one of the figures above).

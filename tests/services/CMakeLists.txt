@@ -26,7 +26,6 @@ usv_test(test_jet_gateway SOURCES test_jet_gateway.cpp DEPS usv_stack_test_suppo
 add_dependencies(test_jet_gateway usv-jet-gateway)
 
 usv_test(test_convert SOURCES test_convert.cpp DEPS usv_adapter)
-usv_test(test_input_pairing SOURCES test_input_pairing.cpp DEPS usv_adapter)
 
 # Bad input at every reader of every service (each service alone, on the wall clock).
 usv_test(test_bad_input SOURCES test_bad_input.cpp DEPS usv_stack_test_support

@@ -10,7 +10,7 @@
 
 #include "core/time.hpp"
 
-namespace usv::adapter {
+namespace usv::core {
 
 template <class T>
 class StampedHistory {
@@ -84,4 +84,4 @@ class TriggerQueue {
   std::uint64_t dropped_ = 0;
 };
 
-}  // namespace usv::adapter
+}  // namespace usv::core

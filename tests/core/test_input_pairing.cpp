@@ -1,17 +1,17 @@
-// The service adapter's input pairing (adapter/history.hpp): a trigger waits for the partner
+// Input pairing of the services (core/input_pairing.hpp): a trigger waits for the partner
 // of its stamp, for a bounded time, and a held-up service drops its oldest triggers, counted.
 #include <gtest/gtest.h>
 
 #include <chrono>
 
-#include "adapter/history.hpp"
+#include "core/input_pairing.hpp"
 
-namespace usv::adapter {
+namespace usv::core {
 namespace {
 
 struct Stamped {
-  core::TimeNs stamp;
-  core::TimeNs stamp_ns() const { return stamp; }
+  TimeNs stamp;
+  TimeNs stamp_ns() const { return stamp; }
 };
 
 using Clock = std::chrono::steady_clock;
@@ -61,4 +61,4 @@ TEST(InputPairing, AFullQueueDropsItsOldestTriggersAndCountsThem) {
 }
 
 }  // namespace
-}  // namespace usv::adapter
+}  // namespace usv::core
