@@ -2,6 +2,7 @@
 // Angle helpers. The one smallest-signed-angle function of the project (DESIGN.md section 6):
 // every heading error and every wrapped heading goes through ssa().
 #include <cmath>
+#include <limits>
 
 namespace usv::core {
 
@@ -44,5 +45,23 @@ inline SinCos sincos_add(const SinCos& angle, double delta_rad) {
   return {angle.sin * cos_delta + angle.cos * sin_delta,
           angle.cos * cos_delta - angle.sin * sin_delta};
 }
+
+/// The sine and cosine of the last angle asked for, computed again only for another angle: for
+/// a state read several times per step (the simulator's heading serves the Stinger tip, the
+/// contact check and the next physics step). Bit for bit the values of sincos().
+class SinCosMemo {
+ public:
+  SinCos of(double angle_rad) {
+    if (!(angle_rad == angle_rad_)) {  // also true before the first call (NaN)
+      angle_rad_ = angle_rad;
+      value_ = sincos(angle_rad);
+    }
+    return value_;
+  }
+
+ private:
+  double angle_rad_ = std::numeric_limits<double>::quiet_NaN();
+  SinCos value_{0.0, 1.0};
+};
 
 }  // namespace usv::core

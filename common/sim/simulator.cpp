@@ -178,7 +178,7 @@ Vector3 Simulator::usv_nu() const {
   return nu_r_ + model::rotation(eta_.z()).transpose() * current_ned_;
 }
 
-Vector3 Simulator::stinger_tip_ned() const { return stinger_tip_ned(core::sincos(eta_.z())); }
+Vector3 Simulator::stinger_tip_ned() const { return stinger_tip_ned(heading_.of(eta_.z())); }
 
 Vector3 Simulator::stinger_tip_ned(const core::SinCos& heading) const {
   const model::StingerParams& tip = vessel_.params().stinger;
@@ -245,12 +245,13 @@ void Simulator::step(const Vector3& demand_pct, StingerCommand command) {
   }
 
   // 4. Physics at the internal step.
-  // The heading's sine and cosine serve the tip and the first physics step alike.
-  const core::SinCos heading_before = core::sincos(eta_.z());
+  // The heading's sine and cosine serve the tip and the first physics step alike (and were
+  // computed for the last step's contact check already).
+  const core::SinCos heading_before = heading_.of(eta_.z());
   const Vector3 tip_before = stinger_tip_ned(heading_before);
   const core::Pose2D nose_before = auv_nose_;
   for (int i = 0; i < substeps_; ++i) {
-    physics_step(internal_dt_s_, i == 0 ? heading_before : core::sincos(eta_.z()));
+    physics_step(internal_dt_s_, i == 0 ? heading_before : heading_.of(eta_.z()));
   }
   now_ns_ += core::from_seconds(params_.io_period_s);
 
@@ -345,10 +346,8 @@ void Simulator::check_contact(const Vector3& tip_before, const core::Pose2D& nos
     const double dy = tip.y() - nose.y_m;
     return std::pair<double, double>(h.cos * dx + h.sin * dy, -h.sin * dx + h.cos * dy);
   };
-  const core::SinCos nose_heading_before = core::sincos(nose_before.psi_rad);
-  const core::SinCos nose_heading_after = auv_nose_.psi_rad == nose_before.psi_rad
-                                              ? nose_heading_before
-                                              : core::sincos(auv_nose_.psi_rad);
+  const core::SinCos nose_heading_before = nose_heading_.of(nose_before.psi_rad);
+  const core::SinCos nose_heading_after = nose_heading_.of(auv_nose_.psi_rad);
   const Vector3 tip_after = stinger_tip_ned();
   const auto [along_before, across_before] =
       along_across(tip_before, nose_before, nose_heading_before);

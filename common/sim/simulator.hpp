@@ -153,6 +153,10 @@ class Simulator {
   // State of one run.
   core::TimeNs now_ns_ = 0;
   model::Vector3 eta_ = model::Vector3::Zero();
+  // The sine and cosine of eta_.z() and of the AUV nose's heading, each computed once per value
+  // (a cache, so mutable: stinger_tip_ned() is const).
+  mutable core::SinCosMemo heading_;
+  core::SinCosMemo nose_heading_;
   model::Vector3 nu_r_ = model::Vector3::Zero();  // velocity relative to the water, BODY
   model::HydroModel model_;
   StingerState stinger_state_ = StingerState::kRaised;

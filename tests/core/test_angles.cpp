@@ -59,3 +59,13 @@ TEST(SinCosAdd, AgreesWithTheLibraryToAFewUlpForStepTurnsAndBeyond) {
   EXPECT_LT(worst_large, 1e-15);
   EXPECT_EQ(usv::core::sincos_add(usv::core::sincos(0.3), 0.0).sin, std::sin(0.3));
 }
+
+TEST(SinCosMemo, GivesTheValuesOfSincosForEachAngleAskedFor) {
+  usv::core::SinCosMemo memo;
+  for (double angle : {0.3, 0.3, -2.0, 3.1, 3.1, 0.3}) {
+    const usv::core::SinCos expected = usv::core::sincos(angle);
+    const usv::core::SinCos got = memo.of(angle);
+    EXPECT_EQ(got.sin, expected.sin) << angle;
+    EXPECT_EQ(got.cos, expected.cos) << angle;
+  }
+}
