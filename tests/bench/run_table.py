@@ -238,8 +238,9 @@ def main():
                 hog_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt)
                           if rt else None)
                 floor_hog = wake_floor(bin_dir, args.loops, args.rate, rt)
+            fifo = f", SCHED_FIFO {rt}" if rt else ""
             cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
-                     (f"no hog, SCHED_FIFO {rt}, UDP only", idle_udp, 1.0),
+                     (f"no hog{fifo}, UDP only", idle_udp, 1.0),
                      ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
             for label, lat, limit in (c for c in cases if c[1] is not None):
                 row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
@@ -252,14 +253,14 @@ def main():
             # the chain cannot be faster than this on the machine, whatever the software does.
             for label, floor in (("no hog", floor_idle), ("CPU hog", floor_hog)):
                 row(f"machine floor: 6 cross-process wake-ups, no DDS, {label}"
-                    f"{f', SCHED_FIFO {rt}' if rt else ''} ({floor['loops']:.0f} loops)",
+                    f"{fifo} ({floor['loops']:.0f} loops)",
                     f"p50 {floor['p50']:.3f} / p99 {floor['p99']:.3f} / p99.9 "
                     f"{floor['p999']:.3f} / max {floor['max']:.2f} ms")
 
             # Where the time goes: when each intermediate topic reaches the probe (its extra readers
             # cost the writers a delivery each, so this run is not one of the figures above).
             staged = chain_latency(bin_dir, args.source, 3000, args.rate, rt, stages=True)
-            row(f"nav->jet by hop, no hog, SCHED_FIFO {rt}, p50 (p99) ms after the nav sample",
+            row(f"nav->jet by hop, no hog{fifo}, p50 (p99) ms after the nav sample",
                 ", ".join(f"{name} {p50} ({p99})" for name, p50, p99 in staged["stages"]) +
                 f", jet/thrust_demand {staged['p50']:.3f} ({staged['p99']:.3f})")
 
