@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "control/cholesky3.hpp"
+
 namespace usv::control {
 namespace {
 
@@ -45,18 +47,17 @@ Vector3 least_squares_step(const model::Matrix3& jacobian, const Vector3& residu
   model::Matrix3 normal = masked.transpose() * masked;
   normal.diagonal() += Vector3::Ones() - free_mask;
   // A pivot that keeps less than 1e-10 of its column's squared norm: a dependent column.
-  auto factorises = [](const Eigen::LLT<model::Matrix3>& cholesky, const model::Matrix3& matrix) {
-    const Vector3 pivots = cholesky.matrixLLT().diagonal().cwiseAbs2();
-    return cholesky.info() == Eigen::Success &&
-           !(pivots.array() <= 1e-10 * matrix.diagonal().array().abs()).any();
+  auto factorises = [](const Cholesky3& cholesky, const model::Matrix3& matrix) {
+    return cholesky.ok &&
+           !(cholesky.pivots_squared().array() <= 1e-10 * matrix.diagonal().array().abs()).any();
   };
   if (!curvature.isZero()) {
     model::Matrix3 newton = normal;
     newton.diagonal() -= free_mask.cwiseProduct(curvature);
-    const Eigen::LLT<model::Matrix3> cholesky(newton);
+    const Cholesky3 cholesky(newton);
     if (factorises(cholesky, newton)) return cholesky.solve(gradient);
   }
-  const Eigen::LLT<model::Matrix3> cholesky(normal);
+  const Cholesky3 cholesky(normal);
   if (!factorises(cholesky, normal)) {
     return Eigen::CompleteOrthogonalDecomposition<model::Matrix3>(masked).solve(masked_residual);
   }

@@ -2,6 +2,7 @@
 // First-order low-pass filter (thesis section 3.3.4: sway and yaw rate are filtered, surge is
 // not, because the filter's damping hurt surge more than its noise did).
 #include <cmath>
+#include <limits>
 
 namespace usv::control {
 
@@ -15,9 +16,13 @@ class LowPassFilter {
       initialised_ = true;
       return value_;
     }
-    // Exact discretisation of y' = (x - y) / T for a sample held over dt.
-    const double weight = 1.0 - std::exp(-dt_s / time_constant_s_);
-    value_ += weight * (sample - value_);
+    // Exact discretisation of y' = (x - y) / T for a sample held over dt. Samples come at a
+    // steady period, so the weight is computed again only when dt changes.
+    if (!(dt_s == weight_dt_s_)) {
+      weight_dt_s_ = dt_s;
+      weight_ = 1.0 - std::exp(-dt_s / time_constant_s_);
+    }
+    value_ += weight_ * (sample - value_);
     return value_;
   }
   void reset() { initialised_ = false; }
@@ -27,6 +32,8 @@ class LowPassFilter {
   double time_constant_s_;
   double value_ = 0.0;
   bool initialised_ = false;
+  double weight_dt_s_ = std::numeric_limits<double>::quiet_NaN();  // the dt weight_ is for
+  double weight_ = 0.0;
 };
 
 }  // namespace usv::control

@@ -14,10 +14,15 @@ double pure_pursuit_heading(double from_x_m, double from_y_m, double to_x_m, dou
 
 PathCoordinates path_coordinates(double origin_x_m, double origin_y_m, double path_angle_rad,
                                  double x_m, double y_m) {
+  return path_coordinates(origin_x_m, origin_y_m, core::sincos(path_angle_rad), x_m, y_m);
+}
+
+PathCoordinates path_coordinates(double origin_x_m, double origin_y_m,
+                                 const core::SinCos& path_angle, double x_m, double y_m) {
   const double dx = x_m - origin_x_m;
   const double dy = y_m - origin_y_m;
-  const double c = std::cos(path_angle_rad);
-  const double s = std::sin(path_angle_rad);
+  const double c = path_angle.cos;
+  const double s = path_angle.sin;
   // Rotation of the NED offset into the path frame (Fossen, LOS guidance).
   return PathCoordinates{c * dx + s * dy, -s * dx + c * dy};
 }
@@ -57,14 +62,19 @@ double NonlinearIlos::course(double path_angle_rad, double cross_track_m, double
 }
 
 core::Pose2D rendezvous_point(const core::Pose2D& auv_nose, double distance_m) {
-  return core::Pose2D{auv_nose.x_m + distance_m * std::cos(auv_nose.psi_rad),
-                      auv_nose.y_m + distance_m * std::sin(auv_nose.psi_rad), auv_nose.psi_rad};
+  return rendezvous_point(auv_nose, core::sincos(auv_nose.psi_rad), distance_m);
+}
+
+core::Pose2D rendezvous_point(const core::Pose2D& auv_nose, const core::SinCos& auv_heading,
+                              double distance_m) {
+  return core::Pose2D{auv_nose.x_m + distance_m * auv_heading.cos,
+                      auv_nose.y_m + distance_m * auv_heading.sin, auv_nose.psi_rad};
 }
 
 core::Pose2D RvLine::closest_point(double x_m, double y_m) const {
-  const PathCoordinates pc =
-      path_coordinates(auv_nose.x_m, auv_nose.y_m, auv_nose.psi_rad, x_m, y_m);
-  return rendezvous_point(auv_nose, std::clamp(pc.along_m, near_m, far_m));
+  const core::SinCos axis = core::sincos(auv_nose.psi_rad);
+  const PathCoordinates pc = path_coordinates(auv_nose.x_m, auv_nose.y_m, axis, x_m, y_m);
+  return rendezvous_point(auv_nose, axis, std::clamp(pc.along_m, near_m, far_m));
 }
 
 }  // namespace usv::guidance

@@ -7,6 +7,7 @@
 // Frames: local NED, x north, y east, angles clockwise from north (thesis table 2.1).
 // Every function is pure or keeps its state explicit (NonlinearIlos), time comes as input.
 #include "config/schema.hpp"
+#include "core/angles.hpp"
 #include "core/pose.hpp"
 
 namespace usv::guidance {
@@ -23,6 +24,9 @@ struct PathCoordinates {
 };
 PathCoordinates path_coordinates(double origin_x_m, double origin_y_m, double path_angle_rad,
                                  double x_m, double y_m);
+/// The same with the path angle's sine and cosine given (a caller that has them already).
+PathCoordinates path_coordinates(double origin_x_m, double origin_y_m,
+                                 const core::SinCos& path_angle, double x_m, double y_m);
 
 /// LOS (eq. 4.3): desired course pi_p - atan(y_e / Delta).
 double los_course(double path_angle_rad, double cross_track_m, double lookahead_m);
@@ -58,6 +62,9 @@ class NonlinearIlos {
 /// The RV point (section 5.2): `distance_m` in front of the AUV nose along the AUV's heading,
 /// with the AUV's heading (the USV faces away from the AUV and reverses into it).
 core::Pose2D rendezvous_point(const core::Pose2D& auv_nose, double distance_m);
+/// The same with the sine and cosine of the AUV's heading given.
+core::Pose2D rendezvous_point(const core::Pose2D& auv_nose, const core::SinCos& auv_heading,
+                              double distance_m);
 
 /// The RV line of section 6.3: the line through the AUV nose along its heading, between
 /// near_m and far_m in front of it. Reaching any point of it with the AUV's heading is as good

@@ -88,16 +88,19 @@ void GuidanceMission::set_path(const std::vector<core::Pose2D>& waypoints) {
 }
 
 core::Pose2D GuidanceMission::rv_pose(const core::Pose2D& auv_nose) const {
-  core::Pose2D rv = guidance::rendezvous_point(auv_nose, preset_.rv_distance_m);
+  core::Pose2D rv = guidance::rendezvous_point(auv_nose, auv_heading_.of(auv_nose.psi_rad),
+                                               preset_.rv_distance_m);
   // Starboard of the AUV axis is the heading rotated by +90 deg (NED, clockwise).
-  rv.x_m += params_.rv_lateral_offset_m * std::cos(auv_nose.psi_rad + core::kPi / 2.0);
-  rv.y_m += params_.rv_lateral_offset_m * std::sin(auv_nose.psi_rad + core::kPi / 2.0);
+  const core::SinCos starboard = auv_starboard_.of(auv_nose.psi_rad + core::kPi / 2.0);
+  rv.x_m += params_.rv_lateral_offset_m * starboard.cos;
+  rv.y_m += params_.rv_lateral_offset_m * starboard.sin;
   return rv;
 }
 
 core::Pose2D GuidanceMission::tip_of(const core::Pose2D& usv) const {
-  const double c = std::cos(usv.psi_rad);
-  const double s = std::sin(usv.psi_rad);
+  const core::SinCos heading = usv_heading_.of(usv.psi_rad);
+  const double c = heading.cos;
+  const double s = heading.sin;
   return core::Pose2D{usv.x_m + c * stinger_.tip_offset_x_m - s * stinger_.tip_offset_y_m,
                       usv.y_m + s * stinger_.tip_offset_x_m + c * stinger_.tip_offset_y_m,
                       usv.psi_rad};
@@ -107,9 +110,11 @@ core::Pose2D GuidanceMission::align_target(const MissionInput& in) const {
   const core::Pose2D rv = rv_pose(in.auv.nose);
   if (!preset_.guidance.rv_line) return rv;
   // Section 6.3: the RV line through the (offset) RV point along the AUV axis.
+  const core::Pose2D rv_on_axis = guidance::rendezvous_point(
+      in.auv.nose, auv_heading_.of(in.auv.nose.psi_rad), preset_.rv_distance_m);
   core::Pose2D offset_nose = in.auv.nose;
-  offset_nose.x_m += rv.x_m - guidance::rendezvous_point(in.auv.nose, preset_.rv_distance_m).x_m;
-  offset_nose.y_m += rv.y_m - guidance::rendezvous_point(in.auv.nose, preset_.rv_distance_m).y_m;
+  offset_nose.x_m += rv.x_m - rv_on_axis.x_m;
+  offset_nose.y_m += rv.y_m - rv_on_axis.y_m;
   guidance::RvLine line{offset_nose, preset_.rv_distance_m - params_.rv_line_half_length_m,
                         preset_.rv_distance_m + params_.rv_line_half_length_m};
   return line.closest_point(in.usv.eta.x_m, in.usv.eta.y_m);
@@ -192,7 +197,8 @@ double GuidanceMission::recovery_heading(const MissionInput& in, double dt_s,
     // Crab-angle compensation: the velocity relative to the AUV (over ground minus the AUV's
     // drift) points off the stern by the sideslip the side force and current cause; steering
     // the heading by course - sideslip makes the course itself follow the guidance.
-    const double c = std::cos(in.usv.eta.psi_rad), s = std::sin(in.usv.eta.psi_rad);
+    const core::SinCos heading = usv_heading_.of(in.usv.eta.psi_rad);
+    const double c = heading.cos, s = heading.sin;
     const double u = in.usv.nu.x(), v = in.usv.nu.y();
     const double vn = c * u - s * v - in.auv.velocity_north_m_s;
     const double ve = s * u + c * v - in.auv.velocity_east_m_s;
@@ -222,7 +228,7 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
   }
   if (in.auv.valid) {
     const guidance::PathCoordinates tip_pc = guidance::path_coordinates(
-        in.auv.nose.x_m, in.auv.nose.y_m, in.auv.nose.psi_rad, tip.x_m, tip.y_m);
+        in.auv.nose.x_m, in.auv.nose.y_m, auv_heading_.of(in.auv.nose.psi_rad), tip.x_m, tip.y_m);
     diag.tip_along_m = tip_pc.along_m;
     diag.tip_cross_m = tip_pc.cross_m;
     diag.distance_to_auv_m = distance(usv.x_m, usv.y_m, in.auv.nose.x_m, in.auv.nose.y_m);
@@ -303,15 +309,17 @@ MissionOutput GuidanceMission::step(const MissionInput& in) {
                    attempt_auv_.y_m + attempt_auv_ve_ * since_s);
       // Predicted sideways error at contact: extrapolate the tip's cross-track motion over
       // the time it needs to close the remaining distance (section 6.3's abort scheme).
-      const double c = std::cos(usv.psi_rad);
-      const double s = std::sin(usv.psi_rad);
+      const core::SinCos heading = usv_heading_.of(usv.psi_rad);
+      const double c = heading.cos;
+      const double s = heading.sin;
       const double u = in.usv.nu.x(), v = in.usv.nu.y(), r = in.usv.nu.z();
       const double tip_vx_body = u - r * stinger_.tip_offset_y_m;
       const double tip_vy_body = v + r * stinger_.tip_offset_x_m;
       const double tip_vn = c * tip_vx_body - s * tip_vy_body - in.auv.velocity_north_m_s;
       const double tip_ve = s * tip_vx_body + c * tip_vy_body - in.auv.velocity_east_m_s;
-      const double ca = std::cos(in.auv.nose.psi_rad);
-      const double sa = std::sin(in.auv.nose.psi_rad);
+      const core::SinCos auv_heading = auv_heading_.of(in.auv.nose.psi_rad);
+      const double ca = auv_heading.cos;
+      const double sa = auv_heading.sin;
       const double along_rate = ca * tip_vn + sa * tip_ve;
       const double cross_rate = -sa * tip_vn + ca * tip_ve;
       const double closing = std::max(-along_rate, 0.2);

@@ -135,6 +135,12 @@ class GuidanceMission {
   int confirm_fixes_ = 0;
   core::TimeNs confirm_last_fix_ns_ = 0;
   std::deque<std::pair<core::TimeNs, core::Pose2D>> tip_history_;  // to meet fixes in time
+  // The sines and cosines of the USV heading, of the AUV heading and of its starboard normal:
+  // a step asks for each several times (the tip, the RV point, the RV line, the abort check).
+  // A cache behind const methods: one thread at a time uses a mission, as every caller does.
+  mutable core::SinCosMemo usv_heading_;
+  mutable core::SinCosMemo auv_heading_;
+  mutable core::SinCosMemo auv_starboard_;
   double confirm_heading_rad_ = 0.0;
   bool has_previous_heading_ref_ = false;
   double previous_heading_ref_ = 0.0;

@@ -17,6 +17,22 @@ TEST(LowPass, FirstOrderStepResponse) {
   EXPECT_NEAR(y, 1.0 - std::exp(-1.0), 1e-12);  // one time constant
 }
 
+TEST(LowPass, WeighsEachSampleByItsOwnIntervalWhenThePeriodChanges) {
+  // The weight is kept between samples of the same interval; a late or early sample must
+  // still get the exact weight of its own interval.
+  control::LowPassFilter f(2.0);
+  f.filter(0.0, 0.1);
+  double expected = 0.0;
+  const double intervals[] = {0.1, 0.1, 0.35, 0.1, 0.02, 0.02, 1.0, 0.1};
+  for (double dt : intervals) {
+    expected += (1.0 - std::exp(-dt / 2.0)) * (1.0 - expected);
+    EXPECT_EQ(f.filter(1.0, dt), expected) << "dt " << dt;
+  }
+  f.reset();
+  EXPECT_EQ(f.filter(5.0, 0.35), 5.0);  // the first sample after a reset passes through
+  EXPECT_EQ(f.filter(6.0, 0.35), 5.0 + (1.0 - std::exp(-0.35 / 2.0)) * 1.0);
+}
+
 TEST(NavFilter, FiltersSwayAndYawRateButNotSurge) {
   control::NavIngestFilter filter;
   filter.step(0, core::Pose2D{}, Vector3::Zero());

@@ -90,3 +90,25 @@ TEST(NonlinearIlos, ConditionalIntegrationHoldsFarFromThePath) {
   ilos.course(0.0, 0.5, 0.1);
   EXPECT_GT(ilos.integral_m(), 0.0);
 }
+
+TEST(PathCoordinates, GivenSineAndCosineMatchTheAngleFormsExactly) {
+  // Guidance passes the sine and cosine it holds already; the results must be those of the
+  // angle forms bit for bit, so that lockstep missions do not change with it.
+  for (double psi : {-3.1, -1.2, 0.0, 0.4, 2.9}) {
+    const core::SinCos axis = core::sincos(psi);
+    const guidance::PathCoordinates by_angle =
+        guidance::path_coordinates(3.0, -4.0, psi, 20.0, 7.5);
+    const guidance::PathCoordinates by_axis =
+        guidance::path_coordinates(3.0, -4.0, axis, 20.0, 7.5);
+    EXPECT_EQ(by_angle.along_m, by_axis.along_m);
+    EXPECT_EQ(by_angle.cross_m, by_axis.cross_m);
+    const core::Pose2D nose{10.0, -2.0, psi};
+    const core::Pose2D rv_by_angle = guidance::rendezvous_point(nose, 60.0);
+    const core::Pose2D rv_by_axis = guidance::rendezvous_point(nose, axis, 60.0);
+    EXPECT_EQ(rv_by_angle.x_m, rv_by_axis.x_m);
+    EXPECT_EQ(rv_by_angle.y_m, rv_by_axis.y_m);
+    EXPECT_EQ(rv_by_angle.psi_rad, psi);
+    EXPECT_NEAR(rv_by_angle.x_m, 10.0 + 60.0 * std::cos(psi), 1e-12);
+    EXPECT_NEAR(rv_by_angle.y_m, -2.0 + 60.0 * std::sin(psi), 1e-12);
+  }
+}
