@@ -47,7 +47,8 @@ set(USV_BENCH_SERVICES usv-nav-ingest usv-auv-tracker usv-planner usv-guidance u
                        usv-jet-gateway usv-simulator usv-recorder usv-stack usv-campaign)
 
 # One table of every figure (tests/bench/run_table.py): `cmake --build build --target
-# bench-table`. It builds what it runs; it uses stress-ng for the loaded figures.
+# bench-table`. It builds what it runs; it uses stress-ng for the loaded figures and valgrind
+# (callgrind) for the lockstep instruction count.
 add_custom_target(bench-table
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_table.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
   DEPENDS bench_simulator bench_lockstep bench_chain_latency bench_wake_floor bench_planner

@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import signal
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -46,6 +47,39 @@ def benchmark_run(binary, *arguments):
 def benchmark_json(binary, *arguments):
     """Runs a Google Benchmark executable and returns its benchmarks by name."""
     return benchmark_run(binary, *arguments)[0]
+
+
+def repeated_counter(binary, name_filter, counter, repetitions):
+    """One benchmark run `repetitions` times: its counter in each repetition, sorted. A noisy
+    machine only ever adds time, so the spread of the repetitions is shown beside the median."""
+    out = subprocess.run([binary, "--benchmark_format=json", f"--benchmark_filter={name_filter}",
+                          f"--benchmark_repetitions={repetitions}"], check=True,
+                         capture_output=True, text=True).stdout
+    runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    return sorted(b[counter] for b in runs)
+
+
+def lockstep_instructions(bin_dir, source, runs=20):
+    """Instructions per 300 s of lockstep mission, counted by callgrind over `runs` normal
+    missions (the missions only, not the start-up): a figure that, unlike the CPU time, does
+    not move with what else the machine runs. None when valgrind is not installed."""
+    if shutil.which("valgrind") is None:
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        result = subprocess.run(
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/callgrind.out",
+             "--toggle-collect=usv::lockstep::run_mission(*",
+             os.path.join(bin_dir, "usv-campaign"), "--scenario",
+             os.path.join(source, "config/scenarios/normal.yaml"), "--runs", str(runs),
+             "--jobs", "1", "--json", f"{tmp}/campaign.json", "--quiet"],
+            check=True, capture_output=True, text=True)
+        collected = [line for line in result.stderr.splitlines() if "Collected :" in line]
+        if not collected:
+            raise RuntimeError("callgrind printed no instruction count:\n" + result.stderr)
+        instructions = int(collected[-1].split(":")[-1].strip().replace(",", ""))
+        with open(f"{tmp}/campaign.json") as f:
+            simulated_s = sum(run["time_s"] for run in json.load(f)["runs"])
+    return instructions / simulated_s * 300.0
 
 
 class CpuHog:
@@ -206,19 +240,23 @@ def main():
                     f"{sim[name]['physics_steps_per_s']:.3g}")
 
         if "lockstep" in sections:
-            lock = benchmark_json(os.path.join(bin_dir, "bench_lockstep"))
+            bench = os.path.join(bin_dir, "bench_lockstep")
+            lock = benchmark_json(bench, "--benchmark_filter=BM_LockstepCampaign")
             one = lock["BM_LockstepCampaign/jobs:1/min_time:3.000/real_time"]
             two = lock["BM_LockstepCampaign/jobs:2/min_time:3.000/real_time"]
             row("lockstep missions/s, normal, --jobs 1", f"{one['missions_per_s']:.0f}")
             row("lockstep missions/s, normal, --jobs 2", f"{two['missions_per_s']:.0f}")
             # One mission per iteration on this thread: its CPU time (the work, whatever else the
-            # machine runs) and the campaign's wall time.
-            mission = lock["BM_LockstepMission/min_time:2.000"]
-            ms300 = mission["ms_per_300s_mission"]
-            row("lockstep ms per 300 s mission, one core (CPU time / wall)",
-                f"{ms300:.1f} / {one['ms_per_300s_mission']:.1f} ms "
-                f"({mission['realtime_factor']:.3g}x real time in CPU time)", "<= 3 ms",
-                ms300 <= 3.0)
+            # machine runs), five times over, judged on the median; and the campaign's wall time.
+            ms300 = repeated_counter(bench, "^BM_LockstepMission", "ms_per_300s_mission", 5)
+            median = statistics.median(ms300)
+            row("lockstep ms per 300 s mission, one core (CPU time, median of 5 / wall)",
+                f"{median:.2f} (runs {ms300[0]:.2f}-{ms300[-1]:.2f}) / "
+                f"{one['ms_per_300s_mission']:.2f} ms ({300e3 / median:.3g}x real time in CPU "
+                f"time)", "<= 3 ms", median <= 3.0)
+            instructions = lockstep_instructions(bin_dir, args.source)
+            row("lockstep instructions per 300 s mission (callgrind, 20 normal missions)",
+                "valgrind is not installed" if instructions is None else f"{instructions:.3g}")
             ratio = two["realtime_factor"] / one["realtime_factor"]
             row("lockstep scaling --jobs 2 / --jobs 1 (wall)", f"{ratio:.2f}x", ">= 1.8x",
                 ratio >= 1.8)
