@@ -111,18 +111,6 @@ HydroModel::HydroModel(const HydroParams& params) : params_(params) {
   mass_inverse_ = mass_.inverse();
 }
 
-Vector3 HydroModel::thrust(const Vector3& demand_pct) const {
-  const HydroParams& p = params_;
-  const double x_raw = demand_pct.x();
-  const double y = demand_pct.y();
-  const double n = demand_pct.z();
-  // eq. 2.2: x_d is rescaled by k9 when non-negative; the scaled x_d enters every term.
-  const double x = x_raw >= 0.0 ? p.k9 * x_raw : x_raw;
-  const double k7 = x_raw >= 0.0 ? p.k7_pos : p.k7_neg;
-  return Vector3(p.k0 * x + p.k1 * std::abs(x) * x, p.k2 * y + p.k3 * std::abs(y) * y + p.k4 * n,
-                 p.k5 * n + p.k6 * std::abs(n) * n + k7 * x + p.k8 * y);
-}
-
 Matrix3 HydroModel::thrust_jacobian(const Vector3& demand_pct) const {
   const HydroParams& p = params_;
   const double x_raw = demand_pct.x();
@@ -167,26 +155,6 @@ Matrix3 HydroModel::damping_matrix(const Vector3& nu) const {
   d(1, 1) = -(p.Y_v + p.Y_vv * std::abs(nu.y()));
   d(2, 2) = -(p.N_r + p.N_rr * std::abs(nu.z()));
   return d;
-}
-
-Vector3 HydroModel::hydrodynamic_force(const Vector3& nu) const {
-  // Each row of C and D has at most two non-zero entries: the matrix products' arithmetic
-  // without building them (the simulator needs it four times per RK4 step, the predictor
-  // once per step of its horizon).
-  const HydroParams& p = params_;
-  const double m = p.m;
-  const double m23 = m * p.x_g;
-  const double u = nu.x();
-  const double v = nu.y();
-  const double r = nu.z();
-  const Vector3 coriolis((-m * v - m23 * r) * r, (m * u) * r, (m * v + m23 * r) * u + (-m * u) * v);
-  const Vector3 damping(-(p.X_u + p.X_uu * std::abs(u)) * u, -(p.Y_v + p.Y_vv * std::abs(v)) * v,
-                        -(p.N_r + p.N_rr * std::abs(r)) * r);
-  return coriolis + damping;
-}
-
-Vector3 HydroModel::acceleration(const Vector3& nu_relative, const Vector3& force) const {
-  return mass_inverse_ * (force - hydrodynamic_force(nu_relative));  // eq. 2.1
 }
 
 Matrix3 rotation(double psi_rad) {
