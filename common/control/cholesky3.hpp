@@ -12,8 +12,8 @@
 namespace usv::control {
 
 /// The Cholesky factor L of A = L L^T (only A's lower triangle is read). `ok` is false when a
-/// pivot is not positive (A not positive definite, or not finite), where Eigen's LLT reports
-/// NumericalIssue; solve() is then not to be used.
+/// pivot is not positive (A not positive definite, or a NaN on the way), where Eigen's LLT
+/// reports NumericalIssue; solve() is then not to be used.
 struct Cholesky3 {
   explicit Cholesky3(const model::Matrix3& a) {
     const double d0 = a(0, 0);
