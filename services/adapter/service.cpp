@@ -54,6 +54,11 @@ void add_options(cli::ArgParser& args, ServiceOptions& o) {
             "synchronous simulation: reliable control readers, wait for the inputs of a tick");
   args.option("--rt-priority", o.rt_priority,
               "run under SCHED_FIFO at this priority (1..99; threads inherit it); 0: normal", "N");
+  args.option("--cpu-latency-us", o.cpu_latency_us,
+              "hold the machine's CPU wake-up latency at most this many microseconds while the "
+              "service runs (Linux PM QoS, /dev/cpu_dma_latency; one service holding it is "
+              "enough); -1: leave it to the kernel",
+              "US");
   args.option("--startup-timeout", o.startup_timeout_s,
               "report an input that sends nothing for this long after startup [s]", "SECONDS");
   args.option("--security", o.security,
@@ -112,6 +117,20 @@ Service::Service(const std::string& name, const ServiceOptions& options)
       std::cerr << name_ << ": warning: cannot use SCHED_FIFO priority " << param.sched_priority
                 << " (" << std::strerror(errno) << "): running at normal priority" << std::endl;
     }
+  }
+  if (options_.cpu_latency_us >= 0) {
+    try {
+      cpu_latency_ = std::make_unique<core::CpuLatencyRequest>(options_.cpu_latency_us);
+      std::cerr << name_ << ": holding CPU wake-up latency <= " << options_.cpu_latency_us << " us"
+                << std::endl;
+    } catch (const std::runtime_error& error) {
+      // As with SCHED_FIFO: the service runs, only its wake-ups are slower.
+      std::cerr << name_ << ": warning: " << error.what()
+                << ": running without a CPU latency request" << std::endl;
+    }
+  } else if (options_.cpu_latency_us < -1) {
+    throw config::ConfigError("--cpu-latency-us " + std::to_string(options_.cpu_latency_us) +
+                              ": must be -1 (off) or >= 0");
   }
   if (options_.fault_injection) {
     struct sigaction action {};

@@ -22,6 +22,7 @@
 #include "adapter/stack_config.hpp"
 #include "adapter/systemd_notify.hpp"
 #include "cli/args.hpp"
+#include "core/cpu_latency.hpp"
 #include "dds/clock.hpp"
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
@@ -40,9 +41,10 @@ struct ServiceOptions {
   std::string clock = "sim";  // "sim": sim/clock; "wall": the system clock (vessel)
   bool sync = false;          // synchronous simulation: reliable control readers, waits
   double startup_timeout_s = 10.0;
-  int rt_priority = 0;    // > 0: run under SCHED_FIFO at this priority (as on the vessel)
-  std::string security;   // DDS Security folder (dds/security.hpp); empty: security off
-  std::string transport;  // dds::Transport by name: "profile" (or empty) or "udp"
+  int rt_priority = 0;      // > 0: run under SCHED_FIFO at this priority (as on the vessel)
+  int cpu_latency_us = -1;  // >= 0: hold a CPU wake-up latency request (core/cpu_latency.hpp)
+  std::string security;     // DDS Security folder (dds/security.hpp); empty: security off
+  std::string transport;    // dds::Transport by name: "profile" (or empty) or "udp"
   // Test hook, off by default (--fault-injection or USV_FAULT_INJECTION=1): SIGUSR1 holds the
   // service's compute loop until SIGUSR2, while its DDS threads (and so DDS liveliness) keep
   // running. See hold_if_trapped().
@@ -192,6 +194,7 @@ class Service {
   std::string name_;
   ServiceOptions options_;
   StackConfig config_;
+  std::unique_ptr<core::CpuLatencyRequest> cpu_latency_;  // held for the process's life
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Clock> clock_;
   const dds::SimulatedClock* simulated_clock_ = nullptr;  // clock_ when it is simulated

@@ -42,6 +42,7 @@
 #include "adapter/convert.hpp"
 #include "adapter/stack_config.hpp"
 #include "cli/args.hpp"
+#include "core/cpu_latency.hpp"
 #include "core/statistics.hpp"
 #include "dds/participant.hpp"
 #include "dds/publisher.hpp"
@@ -67,6 +68,7 @@ struct ProbeOptions {
   int seed = 1;
   int domain = 0;
   int rt_priority = 0;
+  int cpu_latency_us = -1;            // >= 0: hold a CPU wake-up latency request for the run
   bool stages = false;                // also time the arrival of each intermediate topic
   std::string transport = "profile";  // dds::Transport of the probe and the services
 };
@@ -123,6 +125,17 @@ int run(const ProbeOptions& o) {
     for (pid_t pid : children) waitpid(pid, nullptr, 0);
   };
 
+  std::unique_ptr<core::CpuLatencyRequest> cpu_latency;
+  if (o.cpu_latency_us >= 0) {
+    try {
+      cpu_latency = std::make_unique<core::CpuLatencyRequest>(o.cpu_latency_us);
+    } catch (const std::runtime_error& error) {
+      std::cerr << "bench_chain_latency: " << error.what() << "\n";
+      return 2;
+    }
+    std::cerr << "bench_chain_latency: holding CPU wake-up latency <= " << o.cpu_latency_us
+              << " us\n";
+  }
   if (o.rt_priority > 0) {
     // The probe plays the vessel's nav system and jets: with the chain under SCHED_FIFO, so is
     // it (before its participant exists, so that the DDS threads inherit the policy).
@@ -429,6 +442,11 @@ int main(int argc, char** argv) {
   args.option("--bin", o.bin, "folder of the usv-* executables (default: this program's)", "DIR");
   args.option("--rt-priority", o.rt_priority,
               "run the services under SCHED_FIFO at this priority; 0: normal", "N");
+  args.option("--cpu-latency-us", o.cpu_latency_us,
+              "hold the machine's CPU wake-up latency at most this many microseconds for the run "
+              "(/dev/cpu_dma_latency, as cyclictest does; it is system-wide, so it covers every "
+              "hop); -1: leave it to the kernel",
+              "US");
   args.option("--transport", o.transport,
               "DDS transport of the probe and the services: profile (the QoS file's shared "
               "memory and UDP, as usv-stack) or udp (loopback UDP only, as the systemd units)",

@@ -20,10 +20,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include "cli/args.hpp"
+#include "core/cpu_latency.hpp"
 #include "core/statistics.hpp"
 
 namespace {
@@ -36,6 +39,7 @@ struct FloorOptions {
   int warmup = 200;
   int hops = 6;
   int rt_priority = 0;
+  int cpu_latency_us = -1;  // >= 0: hold a CPU wake-up latency request for the run
 };
 
 bool read_token(int fd, std::uint64_t& token) {
@@ -62,6 +66,16 @@ bool write_token(int fd, std::uint64_t token) {
 }
 
 int run(const FloorOptions& o) {
+  std::unique_ptr<usv::core::CpuLatencyRequest> cpu_latency;
+  if (o.cpu_latency_us >= 0) {
+    try {
+      cpu_latency = std::make_unique<usv::core::CpuLatencyRequest>(o.cpu_latency_us);
+    } catch (const std::runtime_error& error) {
+      std::cerr << "bench_wake_floor: " << error.what() << "\n";
+      return 2;
+    }
+    std::cerr << "bench_wake_floor: holding CPU wake-up latency <= " << o.cpu_latency_us << " us\n";
+  }
   if (o.rt_priority > 0) {
     // Before the relays are forked, so that they inherit it, as the services get theirs.
     sched_param param{};
@@ -173,6 +187,11 @@ int main(int argc, char** argv) {
   args.option("--hops", o.hops, "wake-ups per loop (6: the chain's, to the jets' reader)", "N");
   args.option("--rt-priority", o.rt_priority,
               "run every hop under SCHED_FIFO at this priority; 0: normal", "N");
+  args.option("--cpu-latency-us", o.cpu_latency_us,
+              "hold the machine's CPU wake-up latency at most this many microseconds for the run "
+              "(/dev/cpu_dma_latency, as cyclictest does; it is system-wide, so it covers every "
+              "hop); -1: leave it to the kernel",
+              "US");
   args.parse_or_exit(argc, argv);
   if (!(o.rate_hz > 0.0) || o.rate_hz > 2000.0 || o.loops < 1 || o.warmup < 0 || o.hops < 1 ||
       o.hops > 64) {
