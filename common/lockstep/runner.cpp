@@ -137,7 +137,8 @@ RunResult run_mission(const RunSetup& setup, std::uint64_t seed, const RunOption
         std::max(result.max_abs_demand_pct, control.demand_pct.cwiseAbs().maxCoeff());
     const core::Pose2D nose = simulator.auv_nose();
     const model::Vector3 usv = simulator.usv_eta();
-    const double c = std::cos(usv.z()), s = std::sin(usv.z());
+    const core::SinCos heading = simulator.usv_heading();
+    const double c = heading.cos, s = heading.sin;
     const double outlet_x = usv.x() + c * sp.sim.auv.jet_outlet_x_m;
     const double outlet_y = usv.y() + s * sp.sim.auv.jet_outlet_x_m;
     const double to_auv_x = nose.x_m - outlet_x, to_auv_y = nose.y_m - outlet_y;

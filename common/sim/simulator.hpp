@@ -106,6 +106,9 @@ class Simulator {
   std::optional<AuvFix> auv_fix() const { return auv_fix_; }
 
   model::Vector3 usv_eta() const { return eta_; }
+  /// The sine and cosine of usv_eta().z(), bit for bit those of core::sincos (computed once per
+  /// heading: the simulator needs them for its own step).
+  core::SinCos usv_heading() const { return heading_.of(eta_.z()); }
   /// BODY velocity over ground (nu_r + the current in BODY).
   model::Vector3 usv_nu() const;
   core::Pose2D auv_nose() const { return auv_nose_; }

@@ -203,6 +203,26 @@ TEST(Simulator, TimeAdvancesOneIoPeriodPerStep) {
   EXPECT_EQ(sim.navigation().stamp_ns, sim.now());
 }
 
+TEST(Simulator, HeadingSineAndCosineAreThoseOfTheCurrentHeadingBitForBit) {
+  // usv_heading() serves the lockstep runner's metrics from the simulator's own memo: after
+  // every step, and after a reset, it must be exactly std::sin / std::cos of the heading now.
+  Simulator sim(vessel(), SimParams{}, 7);
+  sim.reset(Vector3(0.0, 0.0, 3.0), Vector3::Zero(), usv::core::Pose2D{20.0, 0.0, 0.0});
+  int wraps = 0;
+  double previous_psi = sim.usv_eta().z();
+  for (int tick = 0; tick < 600; ++tick) {
+    const double psi = sim.usv_eta().z();
+    if (std::abs(psi - previous_psi) > usv::core::kPi) ++wraps;
+    previous_psi = psi;
+    const usv::core::SinCos heading = sim.usv_heading();
+    ASSERT_EQ(heading.sin, std::sin(psi)) << "tick " << tick;
+    ASSERT_EQ(heading.cos, std::cos(psi)) << "tick " << tick;
+    sim.step(demand_at(tick), command_at(tick));
+  }
+  // The demands turn the USV through the +-pi wrap, where the heading jumps by 2 pi.
+  EXPECT_GE(wraps, 1);
+}
+
 TEST(SimParams, EffectsFilesInTheRepositoryLoad) {
   const auto normal =
       usv::sim::load_sim_params(std::string(USV_SOURCE_DIR) + "/config/effects/thesis_normal.yaml");
