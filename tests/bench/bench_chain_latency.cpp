@@ -257,10 +257,18 @@ int run(const ProbeOptions& o) {
                                             std::chrono::system_clock::now().time_since_epoch())
                                             .count());
     };
+    // A progress line every five minutes of wall time (the one-hour run at 10 Hz), to stderr.
+    const int progress_every = std::max(1, static_cast<int>(std::lround(300.0 * o.rate_hz)));
     auto next = Clock::now();
     model::Vector3 held_demand = model::Vector3::Zero();
     double last_fraction = -1.0;
     for (int k = 0; k < total && !stop.requested(); ++k) {
+      if (k > o.warmup && (k - o.warmup) % progress_every == 0 && k < measured_end) {
+        std::uint64_t misses_so_far = 0;
+        for (const auto& [service, misses] : misses_seen) misses_so_far += misses;
+        std::fprintf(stderr, "bench_chain_latency: %d of %d loops, %llu deadline misses so far\n",
+                     k - o.warmup, o.loops, static_cast<unsigned long long>(misses_so_far));
+      }
       const core::TimeNs now = simulator.now();
       if (simulator.stinger_fraction() != last_fraction || k % 10 == 0) {
         msg::StingerState s;

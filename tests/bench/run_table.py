@@ -99,6 +99,24 @@ class CpuHog:
         self.process.wait(timeout=30)
 
 
+def probe_output(command):
+    """Runs a whole-process probe (bench_chain_latency, bench_wake_floor) and returns what it
+    and the services it starts printed. The probe's own lines on stderr (its progress, a
+    warning such as no SCHED_FIFO) are shown as they come; an error names everything."""
+    name = os.path.basename(command[0]) + ":"
+    lines = []
+    with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True) as process:
+        for line in process.stdout:
+            lines.append(line)
+            if line.startswith(name):
+                say(line.rstrip())
+    out = "".join(lines)
+    if process.returncode != 0:
+        raise RuntimeError(f"{command[0]} exited with {process.returncode}:\n{out}")
+    return out
+
+
 def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, transport="profile"):
     command = [os.path.join(bin_dir, "bench_chain_latency"), "--scenario",
                os.path.join(source, "config/scenarios/normal.yaml"), "--loops", str(loops),
@@ -108,7 +126,7 @@ def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, tra
     if stages:
         command += ["--stages"]
     command += ["--transport", transport]
-    out = subprocess.run(command, capture_output=True, text=True).stdout
+    out = probe_output(command)
     match = re.search(r"loops_measured=(\S+) unanswered=(\S+) p50_ms=(\S+) p99_ms=(\S+) "
                       r"p999_ms=(\S+) max_ms=(\S+) over_100ms=(\S+) deadline_misses=(\S+) "
                       r"gateway_trips=(\S+)", out)
@@ -134,7 +152,7 @@ def wake_floor(bin_dir, loops, rate, rt_priority=0):
                str(rate)]
     if rt_priority:
         command += ["--rt-priority", str(rt_priority)]
-    out = subprocess.run(command, capture_output=True, text=True).stdout
+    out = probe_output(command)
     match = re.search(r"loops_measured=(\S+) lost=(\S+) p50_ms=(\S+) p99_ms=(\S+) "
                       r"p999_ms=(\S+) max_ms=(\S+)", out)
     if not match:
@@ -207,6 +225,10 @@ def main():
                         help="only the one-hour run: 36,000 loops at 10 Hz under load")
     parser.add_argument("--long-loops", type=int, default=36000,
                         help="loops of the --long-latency run (36,000: one hour)")
+    parser.add_argument("--long-transport", default="udp", choices=["udp", "profile"],
+                        help="DDS transport of the --long-latency run: udp, loopback UDP only as "
+                             "the systemd units run (deploy/systemd says why), or profile, the "
+                             "QoS file's shared memory and UDP")
     args = parser.parse_args()
     bin_dir = os.path.join(args.build, "bin")
     sections = set(args.sections.split(","))
@@ -223,9 +245,11 @@ def main():
     say(f"{load()}, {os.cpu_count()} cores")
     if args.long_latency:
         with CpuHog():
-            lat = chain_latency(bin_dir, args.source, args.long_loops, 10.0, args.rt_priority)
+            lat = chain_latency(bin_dir, args.source, args.long_loops, 10.0, args.rt_priority,
+                                transport=args.long_transport)
+        transport = "UDP only" if args.long_transport == "udp" else "shared memory and UDP"
         row(f"latency {args.long_loops / 600.0:g} min at 10 Hz, CPU hog on every core, "
-            f"SCHED_FIFO {args.rt_priority}",
+            f"SCHED_FIFO {args.rt_priority}, {transport}",
             f"p50 {lat['p50']:.2f} / p99 {lat['p99']:.2f} / p99.9 {lat['p999']:.2f} / max "
             f"{lat['max']:.2f} ms, {lat['misses']:.0f} deadline misses ({lat['by_service']}), "
             f"{lat['trips']:.0f} gateway trips, {lat['unanswered']:.0f} unanswered{lat['stalls']}",
