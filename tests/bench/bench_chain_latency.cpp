@@ -10,7 +10,10 @@
 //
 // Pacing: --rate nav samples per wall second, each 0.1 s of simulated time later than the last
 // (a time warp of rate / 10), so that 36,000 loops take minutes instead of an hour; --rate 10
-// is the vessel's real 10 Hz.
+// is the vessel's real 10 Hz. Each sim/clock sample goes out --clock-lead (default half) a
+// period before its nav sample: it wakes every service's main loop, and the vessel, on the wall
+// clock, has no such message at the nav sample's instant (0 publishes both together, as
+// usv-simulator does; the bench table shows that case too).
 //
 // How a demand is traced back to its sample: jet/thrust_demand.source_seq is the seq of the
 // control/thrust_demand it forwards, whose stamp_ns is the stamp of the nav/state (= the
@@ -70,6 +73,7 @@ struct ProbeOptions {
   int rt_priority = 0;
   int cpu_latency_us = -1;            // >= 0: hold a CPU wake-up latency request for the run
   bool stages = false;                // also time the arrival of each intermediate topic
+  double clock_lead = 0.5;            // the sim/clock sample's lead on sim/nav_raw, in periods
   std::string transport = "profile";  // dds::Transport of the probe and the services
 };
 
@@ -259,6 +263,18 @@ int run(const ProbeOptions& o) {
     };
     // A progress line every five minutes of wall time (the one-hour run at 10 Hz), to stderr.
     const int progress_every = std::max(1, static_cast<int>(std::lround(300.0 * o.rate_hz)));
+    // The clock sample wakes the main loop of every service (12 thread wakes in 6 processes).
+    // Published at the nav sample's instant, as usv-simulator does, those wakes compete with
+    // the chain's first hop for the cores; on the vessel (--clock wall) there is no such
+    // message. --clock-lead publishes it that fraction of a period ahead instead.
+    const auto clock_lead = std::chrono::duration_cast<Clock::duration>(period * o.clock_lead);
+    auto publish_clock = [&](core::TimeNs stamp_ns) {
+      msg::SimClock c;
+      c.stamp_ns(stamp_ns);
+      c.time_warp(o.rate_hz * initial.sim_params.io_period_s);
+      c.paused(false);
+      clock_writer.publish(c);
+    };
     auto next = Clock::now();
     model::Vector3 held_demand = model::Vector3::Zero();
     double last_fraction = -1.0;
@@ -289,11 +305,7 @@ int run(const ProbeOptions& o) {
         f.position_std_m(0.0);
         fix_writer.publish(f);
       }
-      msg::SimClock c;
-      c.stamp_ns(now);
-      c.time_warp(o.rate_hz * initial.sim_params.io_period_s);
-      c.paused(false);
-      clock_writer.publish(c);
+      if (k == 0 || clock_lead == Clock::duration::zero()) publish_clock(now);
       const sim::NavMeasurement nav = simulator.navigation();
       const geodesy::GeodeticPosition g = frame.to_geodetic(nav.eta.x(), nav.eta.y());
       msg::NavRaw n;
@@ -310,7 +322,7 @@ int run(const ProbeOptions& o) {
       nav_writer.publish(n);
 
       next += period;
-      std::this_thread::sleep_until(next);
+      std::this_thread::sleep_until(next - clock_lead);
       sim::StingerCommand command = sim::StingerCommand::kNone;
       for (const msg::StingerCommand& s : stinger_commands.take_all()) {
         command = adapter::to_sim(s.request());
@@ -325,6 +337,10 @@ int run(const ProbeOptions& o) {
       }
       // One tick of chain latency, as usv-simulator: the answer to k-1 acts over tick k.
       simulator.step(held_demand, command);
+      if (clock_lead != Clock::duration::zero()) {
+        publish_clock(simulator.now());
+        std::this_thread::sleep_until(next);
+      }
       std::lock_guard<std::mutex> lock(mutex);
       held_demand = demand;
     }
@@ -459,11 +475,18 @@ int main(int argc, char** argv) {
               "DDS transport of the probe and the services: profile (the QoS file's shared "
               "memory and UDP, as usv-stack) or udp (loopback UDP only, as the systemd units)",
               "NAME");
+  args.option("--clock-lead", o.clock_lead,
+              "publish each sim/clock sample this fraction of a period before its sim/nav_raw "
+              "(0: at the same instant, as usv-simulator); its wakes of every service's main "
+              "loop then do not compete with the chain's first hop",
+              "F");
   args.flag("--stages", o.stages,
             "also print when each intermediate topic arrives (adds readers to the chain)");
   args.parse_or_exit(argc, argv);
-  if (!(o.rate_hz > 0.0) || o.rate_hz > 2000.0 || o.loops < 1 || o.warmup < 0) {
-    std::cerr << "bench_chain_latency: --rate in (0, 2000], --loops >= 1, --warmup >= 0\n";
+  if (!(o.rate_hz > 0.0) || o.rate_hz > 2000.0 || o.loops < 1 || o.warmup < 0 ||
+      !(o.clock_lead >= 0.0 && o.clock_lead < 1.0)) {
+    std::cerr << "bench_chain_latency: --rate in (0, 2000], --loops >= 1, --warmup >= 0, "
+                 "--clock-lead in [0, 1)\n";
     return 2;
   }
   try {

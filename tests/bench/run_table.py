@@ -117,10 +117,11 @@ def probe_output(command):
     return out
 
 
-def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, transport="profile"):
+def chain_latency(bin_dir, source, loops, rate, rt_priority=0, stages=False, transport="profile",
+                  clock_lead=0.5):
     command = [os.path.join(bin_dir, "bench_chain_latency"), "--scenario",
                os.path.join(source, "config/scenarios/normal.yaml"), "--loops", str(loops),
-               "--rate", str(rate)]
+               "--rate", str(rate), "--clock-lead", str(clock_lead)]
     if rt_priority:
         command += ["--rt-priority", str(rt_priority)]
     if stages:
@@ -229,6 +230,11 @@ def main():
                         help="DDS transport of the --long-latency run: udp, loopback UDP only as "
                              "the systemd units run (deploy/systemd says why), or profile, the "
                              "QoS file's shared memory and UDP")
+    parser.add_argument("--clock-lead", type=float, default=0.5,
+                        help="how far (a fraction of the loop period) each sim/clock sample "
+                             "leads its nav sample in the latency runs: the vessel has no clock "
+                             "message, whose wakes of every service would otherwise meet the "
+                             "chain's first hop (bench_chain_latency --help); one row shows 0")
     args = parser.parse_args()
     bin_dir = os.path.join(args.build, "bin")
     sections = set(args.sections.split(","))
@@ -246,7 +252,7 @@ def main():
     if args.long_latency:
         with CpuHog():
             lat = chain_latency(bin_dir, args.source, args.long_loops, 10.0, args.rt_priority,
-                                transport=args.long_transport)
+                                transport=args.long_transport, clock_lead=args.clock_lead)
         transport = "UDP only" if args.long_transport == "udp" else "shared memory and UDP"
         row(f"latency {args.long_loops / 600.0:g} min at 10 Hz, CPU hog on every core, "
             f"SCHED_FIFO {args.rt_priority}, {transport}",
@@ -288,28 +294,38 @@ def main():
         rt = args.rt_priority
         if "latency" in sections:
             say(f"latency without hog: {load()}")
-            idle = chain_latency(bin_dir, args.source, args.loops, args.rate)
-            idle_rt = chain_latency(bin_dir, args.source, args.loops, args.rate, rt) if rt else None
+            lead = args.clock_lead
+            idle = chain_latency(bin_dir, args.source, args.loops, args.rate, clock_lead=lead)
+            idle_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
+                                     clock_lead=lead) if rt else None)
             # The systemd units' transport (loopback UDP only; deploy/systemd says why).
             idle_udp = chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
-                                     transport="udp")
+                                     transport="udp", clock_lead=lead)
+            # The same with the clock sample at the nav sample's instant, as usv-simulator
+            # publishes them: what the simulation stack's own clock adds (not judged).
+            idle_udp_clock = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
+                                            transport="udp", clock_lead=0.0)
+                              if lead != 0.0 else None)
             floor_idle = wake_floor(bin_dir, args.loops, args.rate, rt)
             with CpuHog():
                 say(f"latency with a CPU hog on every core: {load()}")
-                hog = chain_latency(bin_dir, args.source, args.loops, args.rate)
-                hog_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt)
-                          if rt else None)
+                hog = chain_latency(bin_dir, args.source, args.loops, args.rate, clock_lead=lead)
+                hog_rt = (chain_latency(bin_dir, args.source, args.loops, args.rate, rt,
+                                        clock_lead=lead) if rt else None)
                 floor_hog = wake_floor(bin_dir, args.loops, args.rate, rt)
             fifo = f", SCHED_FIFO {rt}" if rt else ""
             cases = [("no hog", idle, 1.0), (f"no hog, SCHED_FIFO {rt}", idle_rt, 1.0),
                      (f"no hog{fifo}, UDP only", idle_udp, 1.0),
+                     (f"no hog{fifo}, UDP only, clock sample at the nav sample's instant",
+                      idle_udp_clock, None),
                      ("CPU hog", hog, 5.0), (f"CPU hog, SCHED_FIFO {rt}", hog_rt, 5.0)]
             for label, lat, limit in (c for c in cases if c[1] is not None):
                 row(f"nav->jet demand latency, {label} ({lat['loops']:.0f} loops)",
                     f"p50 {lat['p50']:.3f} / p99 {lat['p99']:.3f} / p99.9 {lat['p999']:.3f} / "
                     f"max {lat['max']:.2f} ms; {lat['misses']:.0f} deadline misses, "
-                    f"{lat['unanswered']:.0f} unanswered{lat['stalls']}", f"p99 <= {limit:g} ms",
-                    lat["p99"] <= limit)
+                    f"{lat['unanswered']:.0f} unanswered{lat['stalls']}",
+                    "" if limit is None else f"p99 <= {limit:g} ms",
+                    None if limit is None else lat["p99"] <= limit)
 
             # The machine's share: the same six wake-ups with no DDS and no work. No target:
             # the chain cannot be faster than this on the machine, whatever the software does.
@@ -321,7 +337,8 @@ def main():
 
             # Where the time goes: when each intermediate topic reaches the probe (its extra readers
             # cost the writers a delivery each, so this run is not one of the figures above).
-            staged = chain_latency(bin_dir, args.source, 3000, args.rate, rt, stages=True)
+            staged = chain_latency(bin_dir, args.source, 3000, args.rate, rt, stages=True,
+                                   clock_lead=lead)
             row(f"nav->jet by hop, no hog{fifo}, p50 (p99) ms after the nav sample",
                 ", ".join(f"{name} {p50} ({p99})" for name, p50, p99 in staged["stages"]) +
                 f", jet/thrust_demand {staged['p50']:.3f} ({staged['p99']:.3f})")
