@@ -1,6 +1,7 @@
 #include "mission/auv_tracker.hpp"
 
 #include <cmath>
+#include <iterator>
 
 namespace usv::mission {
 
@@ -14,9 +15,23 @@ void declare(config::Schema& s, AuvTrackerParams& p) {
 void AuvTracker::reset() {
   has_fix_ = false;
   vn_ = ve_ = 0.0;
+  waiting_.clear();
 }
 
 void AuvTracker::fix(core::TimeNs t_ns, const core::Pose2D& nose) {
+  // Fixes come in stamp order from one writer; one out of order goes to its place.
+  auto at = waiting_.end();
+  while (at != waiting_.begin() && std::prev(at)->t_ns > t_ns) --at;
+  waiting_.insert(at, Fix{t_ns, nose});
+  if (waiting_.size() > kMaxWaiting) {
+    apply(waiting_.front());
+    waiting_.pop_front();
+  }
+}
+
+void AuvTracker::apply(const Fix& f) {
+  const core::TimeNs t_ns = f.t_ns;
+  const core::Pose2D& nose = f.nose;
   if (has_fix_ && t_ns > fix_ns_) {
     const double dt = core::to_seconds(t_ns - fix_ns_);
     const double measured_vn = (nose.x_m - nose_.x_m) / dt;
@@ -29,7 +44,10 @@ void AuvTracker::fix(core::TimeNs t_ns, const core::Pose2D& nose) {
   nose_ = nose;
 }
 
-AuvEstimate AuvTracker::estimate(core::TimeNs now_ns) const {
+AuvEstimate AuvTracker::estimate(core::TimeNs now_ns) {
+  for (; !waiting_.empty() && waiting_.front().t_ns <= now_ns; waiting_.pop_front()) {
+    apply(waiting_.front());
+  }
   AuvEstimate e;
   if (!has_fix_) return e;
   e.age_s = core::to_seconds(now_ns - fix_ns_);

@@ -31,8 +31,10 @@ int run(const adapter::ServiceOptions& options) {
   std::uint64_t fix_count = 0, published = 0, changes = 0, fix_jumps = 0, fix_reinits = 0;
   double last_heading = 0.0;
   bool was_valid = false;
-  // Fixes are applied as they arrive: the simulator sends a tick's fix before its navigation
-  // sample. Called under the service's compute lock, as is estimate_pending.
+  // Fixes are gated as they arrive (the simulator sends a tick's fix before its navigation
+  // sample) and count from the estimate of the first nav/state at or after their stamp
+  // (AuvTracker::fix), so a nav/state that comes late never meets a newer fix. Called under
+  // the service's compute lock, as is estimate_pending.
   auto apply_fix = [&](const msg::AuvFix& f) {
     const model::Vector3 ned = frame.to_ned({f.latitude_deg(), f.longitude_deg(), 0.0});
     const ingest::GatedPosition gated =

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -434,6 +435,29 @@ int stack_main(int argc, char** argv) {
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     for (const msg::Health& h : health_reader.take_all()) health[h.service().to_string()] = h;
+    // Each service reports every health_period_s of wall time, so the newest report may be
+    // that old (at time warp F, F times as much stack time): wait for one sent after the
+    // outcome from every service before counting, so that no miss of the mission's last
+    // period is left out. The world still runs meanwhile; nothing has been stopped.
+    if (exit_code != 130 && !died) {
+      const auto outcome_wall = std::chrono::steady_clock::now();
+      const auto give_up =
+          outcome_wall + 2 * adapter::seconds(config.stack.health_period_s) + 500ms;
+      std::set<std::string> reported;
+      while (reported.size() < health.size() && !stop.requested() &&
+             std::chrono::steady_clock::now() < give_up) {
+        participant.wait_for_data(50ms, &stop);
+        for (const msg::Health& h : health_reader.take_all()) {
+          health[h.service().to_string()] = h;
+          reported.insert(h.service().to_string());
+        }
+      }
+      if (reported.size() < health.size()) {
+        say("no health report after the outcome from " +
+            std::to_string(health.size() - reported.size()) +
+            " service(s): their last counts stand");
+      }
+    }
     // Health as it stood at the outcome, before the stop perturbs anything.
     std::string misses = "deadline misses:";
     std::uint64_t total_misses = 0;

@@ -174,15 +174,19 @@ def stack_run(bin_dir, source, warp, seed, folder, rt_priority):
     out = subprocess.run(command, capture_output=True, text=True).stdout
     outcome = re.search(r"OUTCOME: ([^,]+), (\d+) attempt\(s\), ([\d.]+) s simulated in "
                         r"([\d.]+) s wall", out)
-    misses = re.search(r"\(total (\d+)\)", out)
-    trips = re.search(r"gateway trips (\d+)", out)
+    # usv-stack's own count, taken while the mission ran. The services' "deadline missed ...
+    # (total N)" lines after it stopped (their inputs end with the simulator) are not misses
+    # of the mission, and their output can come before this line.
+    summary = re.search(r"deadline misses: (.*\(total (\d+)\))", out)
+    trips = re.search(r"gateway trips (\d+)", summary.group(1)) if summary else None
     terminal = re.findall(r"t=\s*([\d.]+) s\s+\S+ -> (RECOVERED|SAFE_STOP)", out)
-    if not outcome or not misses:
+    if not outcome or not summary:
         raise RuntimeError(f"usv-stack at warp {warp}, seed {seed} printed no outcome:\n" + out)
     return {"recovered": outcome.group(1) == "RECOVERED", "attempts": int(outcome.group(2)),
             "time_s": float(terminal[-1][0]) if terminal else float(outcome.group(3)),
-            "wall_s": float(outcome.group(4)), "misses": int(misses.group(1)),
-            "trips": int(trips.group(1)) if trips else 0}
+            "wall_s": float(outcome.group(4)), "misses": int(summary.group(2)),
+            "trips": int(trips.group(1)) if trips else 0,
+            "by_service": summary.group(1).strip()}
 
 
 def lockstep_reference(bin_dir, source, seeds, folder):
@@ -361,6 +365,9 @@ def main():
                     ", ".join(f"seed {s}: {r['attempts']} att {r['time_s']:.1f} s "
                               f"(lockstep {reference[s]['attempts']} att "
                               f"{reference[s]['time_s']:.1f} s)" for s, r in runs.items()))
+                for s, r in runs.items():
+                    if r["misses"]:
+                        say(f"  warp {warp:g}, seed {s}: deadline misses {r['by_service']}")
                 # The issue's criterion: zero deadline misses and the lockstep runs' outcomes.
                 # Gateway trips (a demand older than gateway.stale_after_s of stack time, at warp
                 # F 1/F of that in wall time) are counted and shown, not judged.

@@ -239,6 +239,42 @@ TEST(AuvTracker, EstimatesDriftAndInvalidatesAfterTimeout) {
   EXPECT_FALSE(tracker.estimate(core::from_seconds(5.0)).valid);
 }
 
+TEST(AuvTracker, AFixCountsOnlyFromTheFirstEstimateAtOrAfterItsStamp) {
+  // The fix of tick k+1 can arrive before the nav/state of tick k has been estimated (the
+  // tracker held up for longer than a tick): the estimate for tick k must not use it.
+  mission::AuvTrackerParams p;
+  p.velocity_gain = 1.0;
+  mission::AuvTracker tracker(p);
+  tracker.fix(0, core::Pose2D{0, 0, 0});
+  EXPECT_TRUE(tracker.estimate(0).valid);
+  tracker.fix(core::from_seconds(2.0), core::Pose2D{0.6, 0, 0});
+  EXPECT_EQ(tracker.waiting_fixes(), 1U);
+  const auto before = tracker.estimate(core::from_seconds(1.9));
+  EXPECT_EQ(before.last_fix_ns, 0);
+  EXPECT_NEAR(before.age_s, 1.9, 1e-12);
+  EXPECT_GE(before.age_s, 0.0);
+  EXPECT_EQ(before.nose.x_m, 0.0);  // no velocity yet: one fix so far
+  const auto at = tracker.estimate(core::from_seconds(2.0));
+  EXPECT_EQ(tracker.waiting_fixes(), 0U);
+  EXPECT_EQ(at.last_fix_ns, core::from_seconds(2.0));
+  EXPECT_EQ(at.age_s, 0.0);
+  EXPECT_NEAR(at.velocity_north_m_s, 0.3, 1e-12);
+}
+
+TEST(AuvTracker, FixesOutOfStampOrderAreUsedInStampOrder) {
+  mission::AuvTrackerParams p;
+  p.velocity_gain = 1.0;
+  mission::AuvTracker tracker(p);
+  tracker.fix(core::from_seconds(2.0), core::Pose2D{0.4, 0, 0});
+  tracker.fix(core::from_seconds(1.0), core::Pose2D{0.2, 0, 0});
+  const auto e = tracker.estimate(core::from_seconds(2.0));
+  EXPECT_EQ(e.last_fix_ns, core::from_seconds(2.0));
+  EXPECT_NEAR(e.velocity_north_m_s, 0.2, 1e-12);  // (0.4 - 0.2) / 1 s, not a backward step
+  tracker.reset();
+  EXPECT_EQ(tracker.waiting_fixes(), 0U);
+  EXPECT_FALSE(tracker.estimate(core::from_seconds(3.0)).valid);
+}
+
 TEST(CrabCompensation, HeadingReferenceSubtractsTheMeasuredSideslip) {
   // Reversing south along the line (AUV heading north) while sliding east at 0.1 m/s: the
   // course points east of south. To make the course itself south, the heading turns east by
